@@ -8,7 +8,8 @@ from clutchstudy.batch import batch_cycles, batch_driveoffs, batch_throughput
 from clutchstudy.calibration import with_parameters
 from clutchstudy.cycle import run_cycle
 from clutchstudy.driveoff import LaunchError, simulate, simulate_driveoff
-from clutchstudy.model import build_model
+from clutchstudy.integrator import COL
+from clutchstudy.model import DEFAULT_STEP, build_model
 from clutchstudy.vehicle import load_vehicle
 
 REFERENCE = "data/vehicles/reference-truck.yaml"
@@ -29,17 +30,64 @@ def variants(truck):
     return [truck, truck, truck, lighter_grade, heavier], [1, 2, 3, 3, 2]
 
 
-def test_batch_matches_simulate_driveoff(variants):
+def test_exact_mode_repeats_simulate_driveoff_bit_for_bit(variants):
+    """On the single drive-off's step, checking every step, without presolve: the same numbers."""
     vehicles, profiles = variants
-    table = batch_driveoffs(vehicles, profiles)
-    assert len(table) == len(vehicles)
+    table = batch_driveoffs(vehicles, profiles, step=DEFAULT_STEP, hold_step=None, presolve=False)
     for (_, row), v, p in zip(table.iterrows(), vehicles, profiles):
         single = simulate_driveoff(v, p)
-        assert row["error"] == ""
-        assert row["converged"] and single.converged
+        assert row["error"] == "" and row["converged"] and single.converged
+        assert row["slip_time_s"] == single.slip_time
+        assert row["energy_J"] == single.energy
+        assert row["iterations"] == single.iterations and row["presolve_iterations"] == 0
+
+
+@pytest.fixture(scope="module")
+def sweep():
+    """Both trucks, laden mass -10 % to +10 %, three profiles, a cold and a 300 °C plate."""
+    vehicles, profiles, temperatures = [], [], []
+    for path in (REFERENCE, "data/vehicles/medium-truck.yaml"):
+        from clutchstudy.book import resolve_repo_path
+        base = load_vehicle(resolve_repo_path(path))
+        for scale in (0.9, 1.0, 1.1):
+            v = with_parameters(base, {"vehicle.mass": base.body.mass * scale})
+            for p in (1, 2, 3):
+                for plate in (None, 573.15):
+                    t = v.thermal.initial_temperatures
+                    vehicles.append(v)
+                    profiles.append(p)
+                    temperatures.append(t if plate is None else [plate, *t[1:]])
+    return vehicles, profiles, np.array(temperatures)
+
+
+def test_batch_matches_simulate_driveoff_within_a_tenth_of_a_percent(sweep):
+    """The default batch (4 ms step, long lock-up check steps, coarse presolve) against the single drive-off."""
+    vehicles, profiles, temperatures = sweep
+    table = batch_driveoffs(vehicles, profiles, temperatures=temperatures)
+    assert (table["error"] == "").all() and table["converged"].all()
+    for (_, row), v, p, t in zip(table.iterrows(), vehicles, profiles, temperatures):
+        single = simulate_driveoff(v, p, temperatures=t)
         assert row["slip_time_s"] == pytest.approx(single.slip_time, rel=AGREEMENT)
-        assert row["specific_energy_J_per_cm2"] == pytest.approx(single.specific_energy / 1e4, rel=AGREEMENT)
-        assert row["iterations"] == single.iterations
+        assert row["energy_J"] == pytest.approx(single.energy, rel=AGREEMENT)
+    # The presolve is what makes the batch cheap: it saves runs on the batch step.
+    plain = batch_driveoffs(vehicles, profiles, temperatures=temperatures, presolve=False)
+    assert table["iterations"].mean() < 0.6 * plain["iterations"].mean()
+
+
+def test_long_lock_up_steps_only_matter_where_a_lock_breaks(truck):
+    """Where the first lock holds, checking it in long steps changes nothing; where a quick release
+    (a 0.3 s zone) lets it break, the break is still found, the slip time within 0.1 %."""
+    held = batch_driveoffs([truck] * 3, [1, 2, 3], step=DEFAULT_STEP, presolve=False)
+    every = batch_driveoffs([truck] * 3, [1, 2, 3], step=DEFAULT_STEP, presolve=False, hold_step=None)
+    np.testing.assert_array_equal(held["slip_time_s"], every["slip_time_s"])
+    np.testing.assert_array_equal(held["energy_J"], every["energy_J"])
+    model = build_model(truck)
+    quick = batch_driveoffs([truck] * 3, [1, 2, 3], zone_durations=0.3, step=DEFAULT_STEP)
+    for (_, row), p in zip(quick.iterrows(), [1, 2, 3]):
+        run = simulate(model, p, 0.3)
+        assert np.count_nonzero(np.diff(run.history[:, COL["locked"]]) > 0) == 2  # locked, broke, locked again
+        assert row["slip_time_s"] == pytest.approx(run.slip_time, rel=AGREEMENT)
+        assert row["slip_time_s"] > 2 * 0.3
 
 
 def test_fixed_zone_matches_simulate(truck):

@@ -171,7 +171,7 @@ def test_fixed_point_solvers_agree(model):
     fixed, iterations, converged, method, trace = solve_slip_time(model, 1, None)
     assert converged and method == "secant" and iterations == len(trace)
     assumed, calculated = trace[-1]
-    assert abs(calculated - assumed) < 1e-4 * calculated
+    assert abs(calculated - assumed) < 1e-4 * calculated  # the stopping rule is stricter still
     assert fixed.zone_duration == assumed
     safe, _, converged_b, method_b, _ = solve_slip_time(model, 1, None, max_iterations=0)
     assert converged_b and method_b == "brentq"
@@ -182,6 +182,22 @@ def test_fixed_point_solvers_agree(model):
     assert abs(last_calculated - last_assumed) < 0.01 * last_calculated
     # The step is below 1 % but the distance to the fixed point is not: the rule's flaw.
     assert abs(paper.slip_time - fixed.slip_time) > 0.01 * fixed.slip_time
+
+
+@pytest.mark.parametrize("truck_file", ["reference-truck", "medium-truck"])
+@pytest.mark.parametrize("profile", [1, 2, 3])
+def test_fixed_point_is_solved_to_its_tolerance(truck_file, profile):
+    """The accepted zone is within 1e-4 of the fixed point itself (solved to 1e-9), not merely where the
+    residual is small: with the slip time growing at up to 0.95 of the zone, a residual of 1e-4 would
+    leave the zone 2e-3 away (as the paper's own rule does, erratum 14)."""
+    vehicle = load_vehicle(Path(__file__).resolve().parents[1] / "data" / "vehicles" / f"{truck_file}.yaml")
+    m = build_model(vehicle)
+    hot = vehicle.thermal.initial_temperatures + np.array([200.0, 0.0, 0.0])
+    for temps in (None, hot):
+        run = solve_slip_time(m, profile, temps)[0]
+        tight = solve_slip_time(m, profile, temps, tolerance=1e-9)[0]
+        assert run.zone_duration == pytest.approx(tight.zone_duration, rel=1e-4)
+        assert run.slip_time == pytest.approx(tight.slip_time, rel=1e-4)
 
 
 def test_stall_is_reported(truck):

@@ -99,12 +99,18 @@ def test_shaft_end_speeds_integrate_to_the_twists(vehicle, launch):
     t = speeds["time_s"].to_numpy()
     i_t, i_f = vehicle.driveline.gear_ratio, vehicle.driveline.final_drive_ratio
     # The speed gap between a shaft's ends is its rate of twist; the model's twists are reduced to
-    # the input shaft (propeller by i_t, drive shafts by i_t i_f).
+    # the input shaft (propeller by i_t, drive shafts by i_t i_f).  At a lock-up the engine and input
+    # shaft take their common speed within the step (momentum conserved), so the input-shaft speed
+    # jumps there and the trapezoid cannot integrate that step: it takes the model's twist instead.
+    lock_steps = np.flatnonzero(np.diff(df["locked"].to_numpy().astype(int)) > 0)
+    assert lock_steps.size >= 1
     for (a, b), twist, ratio in ((("gearbox_output_rpm", "final_drive_input_rpm"), "propeller_twist_rad", i_t),
                                  (("final_drive_output_rpm", "wheel_rpm"), "drive_shaft_twist_rad", i_t * i_f)):
         gap = (speeds[a] - speeds[b]).to_numpy() / RAD_S_TO_RPM
-        integral = np.concatenate([[0.0], np.cumsum(0.5 * (gap[1:] + gap[:-1]) * np.diff(t))])
         physical = (df[twist] - df[twist].iloc[0]).to_numpy() / ratio
+        increments = 0.5 * (gap[1:] + gap[:-1]) * np.diff(t)
+        increments[lock_steps] = np.diff(physical)[lock_steps]
+        integral = np.concatenate([[0.0], np.cumsum(increments)])
         np.testing.assert_allclose(integral, physical, atol=1e-3 * np.abs(physical).max())
     assert speeds["wheel_rpm"].iloc[0] == 0.0
     table = dr.speeds_at(df, vehicle, {"start": 0.0, "lock-up": launch.slip_time})

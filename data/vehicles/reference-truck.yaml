@@ -6,7 +6,7 @@
 name: Reference 4x2 heavy truck, fully laden (reconstructed)
 
 engine:
-  inertia: 3.43112 kg*m^2  # calibrated (see reference-truck.calibration.yaml)
+  inertia: 3.43047 kg*m^2  # calibrated (see reference-truck.calibration.yaml)
   idle_speed: 600 rpm         # VECTO generic Class 5 engine
   full_load:                  # VECTO generic 325 kW curve scaled by 1900/2134 to the paper's 1900 N*m (SOURCES.md)
     speed: {unit: rpm, values: [600, 800, 1000, 1400, 1600, 1800, 2000, 2100, 2200]}
@@ -66,17 +66,17 @@ road:
 
 driver:
   launch_speed: 1606.87 rpm  # calibrated (see reference-truck.calibration.yaml)
-  modulation_end_travel: 0.902296 mm  # calibrated (see reference-truck.calibration.yaml)
+  modulation_end_travel: 0.902303 mm  # calibrated (see reference-truck.calibration.yaml)
   initial_slip_time: 2.0 s    # first guess of the slip-time iteration
 
 thermal:
-  plate_mass: 36.5023 kg  # calibrated (see reference-truck.calibration.yaml)
+  plate_mass: 36.5051 kg  # calibrated (see reference-truck.calibration.yaml)
   flywheel_mass: 45 kg        # estimate
   housing_mass: 30 kg         # estimate: aluminium bell housing
   plate_specific_heat: 500 J/(kg*K)     # grey cast iron 460-540 (SOURCES.md)
   flywheel_specific_heat: 500 J/(kg*K)  # grey cast iron
   housing_specific_heat: 900 J/(kg*K)   # aluminium
-  plate_conductance: 25.9472 W/K  # calibrated (see reference-truck.calibration.yaml)
+  plate_conductance: 25.9428 W/K  # calibrated (see reference-truck.calibration.yaml)
   flywheel_conductance: 30 W/K   # estimate: of the order of the plate's (not calibrated: no target pins it)
   housing_conductance: 30 W/K    # estimate: about 10 W/(m^2 K) over 3 m^2 of bell housing (not calibrated)
   plate_heat_fraction: 0.5    # estimate: equal split between the two faces

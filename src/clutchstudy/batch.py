@@ -25,6 +25,7 @@ member's ``error``).
 """
 from __future__ import annotations
 
+import copy
 import time
 from contextlib import contextmanager
 from dataclasses import dataclass
@@ -35,15 +36,32 @@ import pandas as pd
 from numba import njit, prange
 
 from . import clutch, life, pedal, thermal
-from .driveoff import (FIXED_POINT_TOLERANCE, MAX_DRIVEOFF_TIME, MAX_ITERATIONS, SLIP_TIME_TOLERANCE, LaunchError,
+from .driveoff import (FIXED_POINT_TOLERANCE, MAX_DRIVEOFF_TIME, MAX_ITERATIONS, SLIP_TIME_TOLERANCE, LaunchError, fixed_point_settled,
                        simulate, simulate_driveoff)
 from .integrator import COL, COLUMNS, SYNCHRONISED, integrate_driveoff
-from .model import build_model
+from .model import ModelStack, build_model_stack
+from .statespace import repeated_step
 from .parameters import VehicleSpec
 
 #: Columns of the table :func:`batch_driveoffs` returns.
 RESULT_COLUMNS = ("profile", "zone_duration_s", "slip_time_s", "energy_J", "specific_energy_J_per_cm2",
-                  "iterations", "converged", "method", "error")
+                  "iterations", "presolve_iterations", "converged", "method", "error")
+
+#: Integration step of the batch, s: twice the single drive-off's
+#: (:data:`clutchstudy.model.DEFAULT_STEP`), which halves the work of a sweep.
+#: The error falls with the square of the step, so slip times and energies
+#: move by at most 3e-4 relative from the single drive-off's, inside the
+#: 0.1 % the batch must match (tests/test_batch.py measures it for both
+#: trucks, cold and hot; ``clutchstudy bench`` prints the largest deviation).
+BATCH_STEP = 4.0e-3
+
+#: Step of the lock-up check once the modulation zone is over, s.  Locked,
+#: the driveline and engine turn as one linear system, so the check advances
+#: with its exact matrices over several steps at once (engine and road
+#: torque held over the step) and only a long step whose end breaks the lock
+#: is redone step by step.  16 ms is 1 % of the slowest locked mode's period
+#: (1.5 s for the reference truck), whose swing is what breaks a lock.
+HOLD_STEP = 16.0e-3
 
 #: Chunks of members per thread: more chunks balance members of unequal length.
 CHUNKS_PER_THREAD = 4
@@ -51,109 +69,135 @@ CHUNKS_PER_THREAD = 4
 #: K at 0 °C.
 CELSIUS = 273.15
 
-_ENERGY = COL["energy_J"]
 _TIME = COL["time_s"]
 _PLATE = COL["plate_temp_K"]
 
 
+_position_in_zone = njit(cache=True)(pedal.position_in_zone)
+
+
+@njit(cache=True)
+def _zone_force(profile, zone_duration, dt, end_travel, cushion_travel, cushion_force):
+    """Clamp force at each step's midpoint over the zone, as :func:`clutchstudy.driveoff.simulate` builds it."""
+    n_zone = int(np.ceil(zone_duration / dt))
+    force = np.empty(n_zone)
+    for k in range(n_zone):
+        tau = min(1.0, (k + 0.5) * dt / zone_duration)
+        force[k] = _position_in_zone(tau, profile) * end_travel
+    return np.interp(force, cushion_travel, cushion_force)
+
+
 @njit(parallel=True, cache=True)
-def _integrate_members(members, chunks, rows, dt, zone_force, n_zone, end_force, torque_per_force,
-                       mu_nominal, fade_temperature, fade_rate, mu_minimum,
+def _integrate_members(members, zones, chunks, max_steps, dt, profiles, end_travel, cushion_travel, cushion_force,
+                       n_cushion, end_force, torque_per_force, mu_nominal, fade_temperature, fade_rate, mu_minimum,
                        engine_inertia, wot_speed, wot_torque, n_wot, stall_speed, launch_speed,
                        phi, gamma, input_inertia, k_p, c_p, k_d, c_d, res, th_phi, th_gamma, temps0, ambient,
-                       hold_steps, status, lock_time, energy, end_temps, duration):
-    """Integrate the listed members once each, in parallel chunks.
+                       hold_steps, hold_stride, hold_phi, hold_gamma, hold_th_phi, hold_th_gamma,
+                       status, lock_time, energy, end_temps, duration):
+    """Integrate the listed members once each, with modulation zones ``zones``, in parallel chunks.
 
-    Per-member inputs are indexed by member (first axis); ragged ones
-    (``zone_force`` by row of the active list, the engine map) are padded and
-    cut to their lengths.  Results go to ``status``, ``lock_time`` and
-    ``energy`` at the member's index.
+    Per-member inputs are indexed by member (first axis); ragged ones (the
+    cushion curve, the engine map) are padded and cut to their lengths.
+    Results go to ``status``, ``lock_time``, ``energy``, ``end_temps`` and
+    ``duration`` at the member's index.
     """
     n = members.shape[0]
     size = (n + chunks - 1) // chunks
     for chunk in prange(chunks):
-        # One history buffer per chunk, reused by its members: the slip time
-        # and energy are all the batch keeps of a run.
-        history = np.empty((rows, len(COLUMNS)))
+        # The start and the final state are all the batch keeps of a run.
+        history = np.empty((2, len(COLUMNS)))
         for row in range(chunk * size, min(n, (chunk + 1) * size)):
             i = members[row]
-            nw = n_wot[i]
-            result, filled, t_lock = integrate_driveoff(
-                history[:int(MAX_DRIVEOFF_TIME / dt[i]) + 1], dt[i], zone_force[row, :n_zone[row]], end_force[i],
+            nw, nc = n_wot[i], n_cushion[i]
+            zone_force = _zone_force(profiles[i], zones[row], dt[i], end_travel[i], cushion_travel[i, :nc],
+                                     cushion_force[i, :nc])
+            result, filled, t_lock, q = integrate_driveoff(
+                history, dt[i], zone_force, end_force[i],
                 torque_per_force[i], mu_nominal[i], fade_temperature[i], fade_rate[i], mu_minimum[i],
                 engine_inertia[i], wot_speed[i, :nw], wot_torque[i, :nw], stall_speed[i], launch_speed[i],
                 phi[i], gamma[i], input_inertia[i], k_p[i], c_p[i], k_d[i], c_d[i],
-                res[i, 0], res[i, 1], res[i, 2], th_phi[i], th_gamma[i], temps0[i], ambient[i], hold_steps[i])
+                res[i, 0], res[i, 1], res[i, 2], th_phi[i], th_gamma[i], temps0[i], ambient[i], hold_steps[i],
+                hold_stride, hold_phi[i], hold_gamma[i], hold_th_phi[i], hold_th_gamma[i], max_steps, False)
             status[i] = result
             lock_time[i] = t_lock
             duration[i] = history[filled - 1, _TIME]
             for j in range(3):
                 end_temps[i, j] = history[filled - 1, _PLATE + j]
-            if result == SYNCHRONISED:
-                # As in clutchstudy.driveoff.simulate: the energy at the step after the lock.
-                energy[i] = history[min(int(t_lock / dt[i]) + 1, filled - 1), _ENERGY]
-            else:
-                energy[i] = np.nan
+            energy[i] = q if result == SYNCHRONISED else np.nan
+
+
+def _padded(tables):
+    """Ragged 1-D tables as one zero-padded 2-D array and their lengths."""
+    lengths = np.array([len(t) for t in tables], dtype=np.int64)
+    out = np.zeros((len(tables), lengths.max()))
+    for i, t in enumerate(tables):
+        out[i, :lengths[i]] = t
+    return out, lengths
+
+
+def _same_or_padded(tables):
+    """Per-member 1-D tables as a (n, length) array and the lengths; one table shared by all is tiled."""
+    if all(t is tables[0] for t in tables):
+        return np.tile(tables[0], (len(tables), 1)), np.full(len(tables), len(tables[0]), dtype=np.int64)
+    return _padded(tables)
 
 
 class _Inputs:
     """The integrator's inputs of every member, stacked along a first axis."""
 
-    def __init__(self, models, profiles, temperatures):
-        self.models = models
+    def __init__(self, stack: ModelStack, profiles, temperatures, hold_step):
+        self.stack = stack
         self.profiles = profiles
-        vs = [m.vehicle for m in models]
-        n = len(models)
-        self.dt = np.array([m.step for m in models])
+        vs = stack.vehicles
         self.end_travel = np.array([v.driver.modulation_end_travel for v in vs])
-        self.end_force = np.array([float(clutch.cushion_force(v.driver.modulation_end_travel, v.clutch.cushion_travel,
-                                                              v.clutch.cushion_force)) for v in vs])
-        self.torque_per_force = np.array([m.torque_per_unit_force for m in models])
         self.mu_nominal = np.array([v.clutch.friction_coefficient for v in vs])
         self.fade_temperature = np.array([v.clutch.fade_temperature for v in vs])
         self.fade_rate = np.array([v.clutch.fade_rate for v in vs])
         self.mu_minimum = np.array([v.clutch.minimum_friction_coefficient for v in vs])
         self.engine_inertia = np.array([v.engine.inertia for v in vs])
-        self.n_wot = np.array([len(v.engine.full_load_speed) for v in vs], dtype=np.int64)
-        self.wot_speed = np.zeros((n, self.n_wot.max()))
-        self.wot_torque = np.zeros_like(self.wot_speed)
-        for i, v in enumerate(vs):
-            self.wot_speed[i, :self.n_wot[i]] = v.engine.full_load_speed
-            self.wot_torque[i, :self.n_wot[i]] = v.engine.full_load_torque
-        self.stall_speed = self.wot_speed[:, 0].copy()
         self.launch_speed = np.array([v.driver.launch_speed for v in vs])
-        self.phi = np.stack([m.driveline_phi for m in models])
-        self.gamma = np.stack([m.driveline_gamma for m in models])
-        red = [m.reduced for m in models]
-        self.input_inertia = np.array([r.input_inertia for r in red])
-        self.k_p = np.array([r.propeller_stiffness for r in red])
-        self.c_p = np.array([r.propeller_damping for r in red])
-        self.k_d = np.array([r.drive_stiffness for r in red])
-        self.c_d = np.array([r.drive_damping for r in red])
-        self.res = np.array([m.resistance for m in models], dtype=float)
-        self.th_phi = np.stack([m.thermal_phi for m in models])
-        self.th_gamma = np.stack([m.thermal_gamma for m in models])
-        self.temps0 = temperatures
         self.ambient = np.array([v.road.ambient_temperature for v in vs])
-        self.hold_steps = np.array([int(round(m.lockup_hold_time / m.step)) for m in models], dtype=np.int64)
-        self.rows = int((MAX_DRIVEOFF_TIME / self.dt).max()) + 1
+        self.wot_speed, self.n_wot = _same_or_padded([v.engine.full_load_speed for v in vs])
+        self.wot_torque, _ = _same_or_padded([v.engine.full_load_torque for v in vs])
+        self.cushion_travel, self.n_cushion = _same_or_padded([v.clutch.cushion_travel for v in vs])
+        self.cushion_force, _ = _same_or_padded([v.clutch.cushion_force for v in vs])
+        self.end_force = np.array([np.interp(e, t[:k], f[:k]) for e, t, f, k in
+                                   zip(self.end_travel, self.cushion_travel, self.cushion_force, self.n_cushion)])
+        self.stall_speed = self.wot_speed[:, 0].copy()
+        self.torque_per_force = stack.torque_per_unit_force
+        self.phi, self.gamma = stack.driveline_phi, stack.driveline_gamma
+        red = stack.reduced
+        self.input_inertia = red.input_inertia
+        self.k_p, self.c_p = red.propeller_stiffness, red.propeller_damping
+        self.k_d, self.c_d = red.drive_stiffness, red.drive_damping
+        self.res = stack.resistance
+        self.th_phi, self.th_gamma = stack.thermal_phi, stack.thermal_gamma
+        self.temps0 = temperatures
+        self.hold_step = hold_step
+        self._set_step(stack.step)
 
-    def zone_forces(self, members, zone_durations):
-        """Clamp force at each step's midpoint over each member's zone, as simulate() builds it."""
-        dt = self.dt[members]
-        n_zone = np.ceil(zone_durations / dt).astype(np.int64)
-        tau = (np.arange(max(1, n_zone.max())) + 0.5)[None, :] * dt[:, None] / zone_durations[:, None]
-        position = np.empty_like(tau)
-        profiles = self.profiles[members]
-        for profile in np.unique(profiles):
-            chosen = profiles == profile
-            position[chosen] = pedal.pedal_position(tau[chosen], int(profile))
-        travel = pedal.pressure_plate_travel(position, self.end_travel[members][:, None])
-        force = np.empty_like(travel)
-        for row, i in enumerate(members):
-            c = self.models[i].vehicle.clutch
-            force[row] = clutch.cushion_force(travel[row], c.cushion_travel, c.cushion_force)
-        return force, n_zone
+    def _set_step(self, step):
+        """Step counts for ``step`` and the lock-up check's long-step matrices."""
+        self.dt = np.full(len(self.stack), step)
+        self.hold_steps = np.round(self.stack.lockup_hold_time / step).astype(np.int64)
+        self.max_steps = int(MAX_DRIVEOFF_TIME / step)
+        # The lock-up check in long steps: the locked modes and the thermal network over hold_stride steps.
+        self.hold_stride = max(1, int(round(self.hold_step / step))) if self.hold_step else 1
+        self.hold_phi, self.hold_gamma = repeated_step(self.phi[:, 2:], self.gamma[:, 2:], self.hold_stride)
+        self.hold_th_phi, self.hold_th_gamma = repeated_step(self.th_phi, self.th_gamma, self.hold_stride)
+
+    def coarsened(self, factor: int):
+        """These inputs on a step ``factor`` times longer (the presolve's), matrices raised to that power.
+
+        The lock-up check's long step grows by the same factor: the presolve
+        only has to tell a lasting lock from a brief touch.
+        """
+        coarse = copy.copy(self)
+        coarse.hold_step = self.hold_step * factor if self.hold_step else None
+        coarse.phi, coarse.gamma = repeated_step(self.phi, self.gamma, factor)
+        coarse.th_phi, coarse.th_gamma = repeated_step(self.th_phi, self.th_gamma, factor)
+        coarse._set_step(self.dt[0] * factor)
+        return coarse
 
     def integrate(self, members, zone_durations, chunks):
         """One run of each listed member: (status, lock_time, energy, end_temps, duration) of those members."""
@@ -163,14 +207,15 @@ class _Inputs:
         energy = np.full(n, np.nan)
         end_temps = np.full((n, 3), np.nan)
         duration = np.full(n, np.nan)
-        force, n_zone = self.zone_forces(members, zone_durations)
-        _integrate_members(members, min(chunks, len(members)), self.rows, self.dt, force, n_zone, self.end_force,
+        _integrate_members(members, zone_durations, min(chunks, len(members)), self.max_steps, self.dt, self.profiles,
+                           self.end_travel, self.cushion_travel, self.cushion_force, self.n_cushion, self.end_force,
                            self.torque_per_force, self.mu_nominal, self.fade_temperature, self.fade_rate,
                            self.mu_minimum, self.engine_inertia, self.wot_speed, self.wot_torque, self.n_wot,
                            self.stall_speed, self.launch_speed, self.phi, self.gamma, self.input_inertia,
                            self.k_p, self.c_p, self.k_d, self.c_d, self.res, self.th_phi, self.th_gamma,
-                           self.temps0, self.ambient, self.hold_steps, status, lock_time, energy, end_temps,
-                           duration)
+                           self.temps0, self.ambient, self.hold_steps, self.hold_stride, self.hold_phi,
+                           self.hold_gamma, self.hold_th_phi, self.hold_th_gamma, status, lock_time, energy,
+                           end_temps, duration)
         return status[members], lock_time[members], energy[members], end_temps[members], duration[members]
 
 
@@ -185,13 +230,16 @@ def _threads(threads):
         numba.set_num_threads(previous)
 
 
-def _models_for(vehicles):
-    """One DriveOffModel per distinct vehicle object (members sharing a vehicle share its model)."""
-    built = {}
+def _model_stack(vehicles, step, models=None) -> ModelStack:
+    """The members' models: ``models`` stacked, or built once per distinct vehicle object and shared."""
+    if models is not None:
+        return ModelStack.of_models(models)
+    index, distinct = {}, []
     for v in vehicles:
-        if id(v) not in built:
-            built[id(v)] = build_model(v)
-    return [built[id(v)] for v in vehicles]
+        if id(v) not in index:
+            index[id(v)] = len(distinct)
+            distinct.append(v)
+    return build_model_stack(distinct, step).take([index[id(v)] for v in vehicles])
 
 
 def _broadcast(values, n, name, dtype=float):
@@ -227,24 +275,19 @@ def _failure_text(model, profile, zone, temps):
 SOLVERS = ("secant", "paper", "imposed")
 
 
-def _solve(inputs, temps, solver, first, threads, max_iterations=MAX_ITERATIONS):
-    """Drive-offs of every member of ``inputs`` from ``temps``, the zone search vectorised.
+def _search(inputs, solver, first, chunks, max_iterations, slope=None, tolerance=FIXED_POINT_TOLERANCE):
+    """The rounds of the zone search: every member still searching integrates once a round.
 
-    ``solver`` "secant" is :func:`clutchstudy.driveoff.find_fixed_point`
-    member by member (secant on calculated - assumed, its second point the
-    Eq. 4 mean update, relative tolerance FIXED_POINT_TOLERANCE); "paper" is
-    :func:`clutchstudy.driveoff.paper_iteration` (the mean update, stop
-    below 1 %); "imposed" integrates once with the zones ``first``.
-
-    Returns a dict of per-member arrays: zone, slip, energy, iterations,
-    converged, failed, method, error, end_temps (K), duration (s).
+    ``slope``, where finite, is each member's expected d(residual)/d(zone)
+    (from the coarse presolve): the second point is then the Newton step
+    with it instead of the mean update.  Returns the per-member results, the
+    masks done, failed and stuck, the last zones and the last residual slopes.
     """
-    models = inputs.models
-    n = len(models)
-    inputs.temps0 = temps
+    n = len(inputs.stack)
     zone = first.copy()
     prev_zone = np.full(n, np.nan)
     prev_residual = np.full(n, np.nan)
+    residual_slope = np.full(n, np.nan)
     out = {"slip": np.full(n, np.nan), "energy": np.full(n, np.nan), "end_temps": np.full((n, 3), np.nan),
            "duration": np.full(n, np.nan), "iterations": np.zeros(n, dtype=np.int64)}
     done = np.zeros(n, dtype=bool)
@@ -252,50 +295,107 @@ def _solve(inputs, temps, solver, first, threads, max_iterations=MAX_ITERATIONS)
     stuck = np.zeros(n, dtype=bool)  # the secant broke down: the lead's brentq takes over
     active = np.arange(n)
     rounds = {"imposed": 1, "paper": max_iterations, "secant": max_iterations + 1}[solver]
-    with _threads(threads) as count:
-        for k in range(rounds):
-            status, t_lock, q, end, length = inputs.integrate(active, zone[active], count * CHUNKS_PER_THREAD)
-            out["iterations"][active] += 1
-            ok = status == SYNCHRONISED
-            failed[active[~ok]] = True
-            out["slip"][active], out["energy"][active] = t_lock, q
-            out["end_temps"][active], out["duration"][active] = end, length
-            here = active[ok]
-            slip = t_lock[ok]
-            residual = slip - zone[here]
-            if solver == "imposed":
-                settled = np.ones(here.size, dtype=bool)
-                new_zone = zone[here]
-            elif solver == "paper":
-                settled = np.abs(residual) < SLIP_TIME_TOLERANCE * slip
-                # Eq. 4, corrected: the next assumption is the mean of assumed and calculated.
-                new_zone = 0.5 * (zone[here] + slip)
-            else:
-                settled = (np.abs(residual) < FIXED_POINT_TOLERANCE * slip) & (k > 0)
-                with np.errstate(divide="ignore", invalid="ignore"):
-                    secant = zone[here] - residual * (zone[here] - prev_zone[here]) / (residual - prev_residual[here])
-                # The first point's successor is the paper's mean update.
-                new_zone = np.where(k == 0, zone[here] + 0.5 * residual, secant)
-                broken = ~settled & ((residual == prev_residual[here]) | ~np.isfinite(new_zone) | (new_zone <= 0.0))
-                stuck[here[broken]] = True
-                settled |= broken
-                prev_zone[here], prev_residual[here] = zone[here], residual
-            done[here[settled]] = True
-            moving = ~settled
-            zone[here[moving]] = new_zone[moving]
-            active = here[moving]
-            if active.size == 0:
-                break
+    for k in range(rounds):
+        status, t_lock, q, end, length = inputs.integrate(active, zone[active], chunks)
+        out["iterations"][active] += 1
+        ok = status == SYNCHRONISED
+        failed[active[~ok]] = True
+        out["slip"][active], out["energy"][active] = t_lock, q
+        out["end_temps"][active], out["duration"][active] = end, length
+        here = active[ok]
+        slip = t_lock[ok]
+        residual = slip - zone[here]
+        if solver == "imposed":
+            settled = np.ones(here.size, dtype=bool)
+            new_zone = zone[here]
+        elif solver == "paper":
+            settled = np.abs(residual) < SLIP_TIME_TOLERANCE * slip
+            # Eq. 4, corrected: the next assumption is the mean of assumed and calculated.
+            new_zone = 0.5 * (zone[here] + slip)
+        else:
+            with np.errstate(divide="ignore", invalid="ignore"):
+                gradient = (residual - prev_residual[here]) / (zone[here] - prev_zone[here])
+                settled = fixed_point_settled(residual, slip, gradient, tolerance) & (k > 0)
+                if k == 0:
+                    # The first point's successor: the Newton step with the presolve's
+                    # slope where there is one, else the paper's mean update.
+                    guided = slope[here] if slope is not None else np.full(here.size, np.nan)
+                    new_zone = np.where(np.isfinite(guided), zone[here] - residual / guided,
+                                        zone[here] + 0.5 * residual)
+                else:
+                    new_zone = zone[here] - residual / gradient
+                    residual_slope[here] = gradient
+            broken = ~settled & ((residual == prev_residual[here]) | ~np.isfinite(new_zone) | (new_zone <= 0.0))
+            stuck[here[broken]] = True
+            settled |= broken
+            prev_zone[here], prev_residual[here] = zone[here], residual
+        done[here[settled]] = True
+        moving = ~settled
+        zone[here[moving]] = new_zone[moving]
+        active = here[moving]
+        if active.size == 0:
+            break
     stuck |= ~done & ~failed & (solver == "secant")
     done &= ~stuck
+    return out, done, failed, stuck, zone, residual_slope
+
+
+#: Presolve step over the batch step: the secant search first runs on a step
+#: this many times longer (its matrices are the batch's raised to this
+#: power), about five times cheaper a run and within 1 % of the fine fixed
+#: point; the fine search then starts there with the Newton step of the
+#: coarse slope and needs two or three runs instead of four to seven.
+PRESOLVE_FACTOR = 5
+
+#: Tolerance of the presolve (:func:`~clutchstudy.driveoff.fixed_point_settled`):
+#: its coarse step moves the fixed point by about this much anyway.
+PRESOLVE_TOLERANCE = 1e-3
+
+#: Slopes d(residual)/d(zone) trusted for the presolve's Newton step: the
+#: calculated slip time must grow with the assumed one, but more slowly.
+_TRUSTED_SLOPE = (-1.0, -0.02)
+
+
+def _solve(inputs, temps, solver, first, threads, presolve, max_iterations=MAX_ITERATIONS):
+    """Drive-offs of every member of ``inputs`` from ``temps``, the zone search vectorised.
+
+    ``solver`` "secant" is :func:`clutchstudy.driveoff.find_fixed_point`
+    member by member (secant on calculated - assumed, its second point the
+    Eq. 4 mean update, stopped by :func:`~clutchstudy.driveoff.fixed_point_settled`); with
+    ``presolve`` it first solves on the coarse step (:data:`PRESOLVE_FACTOR`)
+    and starts from there.  "paper" is
+    :func:`clutchstudy.driveoff.paper_iteration` (the mean update, stop
+    below 1 %); "imposed" integrates once with the zones ``first``.
+
+    Returns a dict of per-member arrays: zone, slip, energy, iterations,
+    presolve_iterations, converged, failed, method, error, end_temps (K),
+    duration (s).
+    """
+    stack = inputs.stack
+    n = len(stack)
+    inputs.temps0 = temps
+    start, slope = first, None
+    coarse_runs = np.zeros(n, dtype=np.int64)
+    with _threads(threads) as count:
+        chunks = count * CHUNKS_PER_THREAD
+        if presolve and solver == "secant":
+            coarse = inputs.coarsened(PRESOLVE_FACTOR)
+            c_out, c_done, _, _, c_zone, c_slope = _search(coarse, "secant", first, chunks, max_iterations,
+                                                           tolerance=PRESOLVE_TOLERANCE)
+            coarse_runs = c_out["iterations"]
+            trusted = c_done & (c_slope >= _TRUSTED_SLOPE[0]) & (c_slope <= _TRUSTED_SLOPE[1])
+            start = np.where(c_done, c_zone, first)
+            slope = np.where(trusted, c_slope, np.nan)
+        out, done, failed, stuck, zone, _ = _search(inputs, solver, start, chunks, max_iterations, slope)
+    out["presolve_iterations"] = coarse_runs
     method = np.array([{"secant": "secant", "paper": "paper", "imposed": "imposed zone"}[solver]] * n, dtype=object)
     error = np.array([""] * n, dtype=object)
     for i in np.flatnonzero(failed):
-        error[i] = _failure_text(models[i], int(inputs.profiles[i]), zone[i], temps[i])
+        error[i] = _failure_text(stack.model(i), int(inputs.profiles[i]), zone[i], temps[i])
         method[i] = "failed"
     for i in np.flatnonzero(stuck):
         try:
-            r = simulate_driveoff(models[i].vehicle, int(inputs.profiles[i]), model=models[i],
+            r = simulate_driveoff(stack.vehicles[i], int(inputs.profiles[i]), model=stack.model(i),
                                   temperatures=temps[i], initial_guess=first[i])
         except LaunchError as exc:
             error[i], method[i], failed[i] = str(exc), "failed", True
@@ -329,7 +429,8 @@ def _check_vehicles(vehicles):
 
 
 def batch_driveoffs(vehicles, profiles, temperatures=None, zone_durations=None, initial_guess=None,
-                    threads=None, solver: str = "secant", models=None) -> pd.DataFrame:
+                    threads=None, solver: str = "secant", models=None, step: float = BATCH_STEP,
+                    hold_step: float | None = HOLD_STEP, presolve: bool = True) -> pd.DataFrame:
     """Drive-offs of many vehicle/profile members, in parallel.
 
     Parameters
@@ -361,13 +462,27 @@ def batch_driveoffs(vehicles, profiles, temperatures=None, zone_durations=None, 
     models : list of DriveOffModel, optional
         Prebuilt models, one per member (e.g. a model with a changed
         field for a what-if study); default built from ``vehicles``.
+    step : float
+        Integration step of the models built here, s (default
+        :data:`BATCH_STEP`; ``clutchstudy.model.DEFAULT_STEP`` reproduces
+        :func:`~clutchstudy.driveoff.simulate_driveoff` to rounding).
+    hold_step : float or None
+        Step of the lock-up check once the zone is over, s (default
+        :data:`HOLD_STEP`); None checks every step, as the single drive-off
+        does.
+    presolve : bool
+        Start the secant search from its solution on a coarse step
+        (:data:`PRESOLVE_FACTOR`), which halves the runs it needs.  With
+        ``step=DEFAULT_STEP, hold_step=None, presolve=False`` a member
+        repeats :func:`~clutchstudy.driveoff.simulate_driveoff` bit for bit.
 
     Returns
     -------
     pandas.DataFrame
         One row per member, in input order: ``profile``, ``zone_duration_s``
         (the accepted zone), ``slip_time_s``, ``energy_J``,
-        ``specific_energy_J_per_cm2`` (Eq. 35), ``iterations``, ``converged``,
+        ``specific_energy_J_per_cm2`` (Eq. 35), ``iterations`` (runs on the
+        batch step), ``presolve_iterations`` (runs on the coarse step), ``converged``,
         ``method`` ("secant", "brentq", "paper", "imposed zone" or "failed") and
         ``error`` (the LaunchError text of a failed launch, else "").
         Failed members have NaN results.
@@ -375,9 +490,9 @@ def batch_driveoffs(vehicles, profiles, temperatures=None, zone_durations=None, 
     vehicles = _check_vehicles(vehicles)
     n = len(vehicles)
     profiles = _check_profiles(profiles, n)
-    models = _models_for(vehicles) if models is None else list(models)
+    stack = _model_stack(vehicles, step, models)
     temps = _initial_temperatures(vehicles, temperatures)
-    inputs = _Inputs(models, profiles, temps)
+    inputs = _Inputs(stack, profiles, temps, hold_step)
     if solver not in ("secant", "paper"):
         raise ValueError(f"unknown solver {solver!r}: use 'secant' or 'paper'")
     if zone_durations is None:
@@ -387,8 +502,8 @@ def batch_driveoffs(vehicles, profiles, temperatures=None, zone_durations=None, 
         solver, first = "imposed", _broadcast(zone_durations, n, "zone_durations")
     if np.any(~(first > 0)):
         raise ValueError("zone durations and initial guesses must be positive")
-    out = _solve(inputs, temps, solver, first, threads)
-    area = np.array([m.friction_area for m in models])
+    out = _solve(inputs, temps, solver, first, threads, presolve)
+    area = stack.friction_area
     return pd.DataFrame({
         "profile": profiles,
         "zone_duration_s": out["zone"],
@@ -396,6 +511,7 @@ def batch_driveoffs(vehicles, profiles, temperatures=None, zone_durations=None, 
         "energy_J": out["energy"],
         "specific_energy_J_per_cm2": clutch.specific_energy(out["energy"], area) / 1e4,
         "iterations": out["iterations"],
+        "presolve_iterations": out["presolve_iterations"],
         "converged": out["converged"],
         "method": out["method"],
         "error": out["error"],
@@ -412,7 +528,8 @@ class BatchCycles:
 
 def batch_cycles(vehicles, profiles, drive_offs: int, interval: float, initial_temperatures=None,
                  zone_durations=None, extrapolate=None, threads=None, models=None,
-                 solver: str = "secant") -> BatchCycles:
+                 solver: str = "secant", step: float = BATCH_STEP,
+                 hold_step: float | None = HOLD_STEP, presolve: bool = True) -> BatchCycles:
     """K drive-offs ``interval`` s apart for every member, the members in parallel.
 
     The batch counterpart of :func:`clutchstudy.cycle.run_cycle`, with the
@@ -442,6 +559,12 @@ def batch_cycles(vehicles, profiles, drive_offs: int, interval: float, initial_t
         ``life_extrapolated``); default each vehicle's ``life.extrapolate``.
     models : list of DriveOffModel, optional
         Prebuilt models (e.g. with a what-if thermal network).
+    step : float
+        Integration step of the models built here, s (see :func:`batch_driveoffs`).
+    hold_step : float or None
+        Step of the lock-up check, s (see :func:`batch_driveoffs`).
+    presolve : bool
+        Coarse presolve of each drive-off's zone (see :func:`batch_driveoffs`).
 
     Returns
     -------
@@ -464,9 +587,9 @@ def batch_cycles(vehicles, profiles, drive_offs: int, interval: float, initial_t
     profiles = np.asarray(profiles, dtype=np.int64)
     profiles = np.broadcast_to(profiles.reshape(-1, 1) if profiles.ndim == 1 else profiles, (n, drive_offs))
     _check_profiles(profiles.ravel(), n * drive_offs)
-    models = _models_for(vehicles) if models is None else list(models)
+    stack = _model_stack(vehicles, step, models)
     temps = _initial_temperatures(vehicles, initial_temperatures)
-    inputs = _Inputs(models, profiles[:, 0].copy(), temps)
+    inputs = _Inputs(stack, profiles[:, 0].copy(), temps, hold_step)
     iterate = zone_durations is None
     zones = None if iterate else np.broadcast_to(np.asarray(zone_durations, dtype=float), (n, drive_offs))
     solver = solver if iterate else "imposed"
@@ -476,7 +599,7 @@ def batch_cycles(vehicles, profiles, drive_offs: int, interval: float, initial_t
     rows = []
     for k in range(drive_offs):
         inputs.profiles = profiles[:, k].copy()
-        out = _solve(inputs, temps, solver, guess if iterate else zones[:, k].copy(), threads)
+        out = _solve(inputs, temps, solver, guess if iterate else zones[:, k].copy(), threads, presolve)
         too_long = out["duration"] > interval
         for i in np.flatnonzero(too_long & (error == "")):
             error[i] = (f"drive-off {k + 1} lasts {out['duration'][i]:.1f} s (slip and lock-up check), longer than "
@@ -486,11 +609,10 @@ def batch_cycles(vehicles, profiles, drive_offs: int, interval: float, initial_t
         alive = error == ""
         cooled = np.full((n, 3), np.nan)
         for i in np.flatnonzero(alive):
-            m = models[i]
-            cooled[i] = thermal.cooling(out["end_temps"][i], interval - out["duration"][i], m.thermal_a_cooling,
-                                        m.thermal_b_cooling, m.vehicle.road.ambient_temperature)
+            cooled[i] = thermal.cooling(out["end_temps"][i], interval - out["duration"][i],
+                                        stack.thermal_a_cooling[i], stack.thermal_b_cooling[i], inputs.ambient[i])
         energies[alive, k] = out["energy"][alive]
-        area = np.array([m.friction_area for m in models])
+        area = stack.friction_area
         for i in range(n):
             rows.append({"member": i, "drive_off": k + 1, "profile": int(profiles[i, k]),
                          "slip_time_s": out["slip"][i] if alive[i] else np.nan,
@@ -507,7 +629,7 @@ def batch_cycles(vehicles, profiles, drive_offs: int, interval: float, initial_t
     summary = []
     duty = drive_offs * interval
     curves = {}
-    for i, (v, m) in enumerate(zip(vehicles, models)):
+    for i, (v, area) in enumerate(zip(vehicles, stack.friction_area)):
         mine = table[table["member"] == i]
         row = {"first_slip_time_s": mine["slip_time_s"].iloc[0],
                "first_specific_energy_J_per_cm2": mine["specific_energy_J_per_cm2"].iloc[0],
@@ -517,7 +639,7 @@ def batch_cycles(vehicles, profiles, drive_offs: int, interval: float, initial_t
                "mean_specific_friction_power_W_per_cm2": np.nan, "life_h": np.nan, "life_extrapolated": False,
                "wear_mm3": np.nan, "wear_percent": np.nan, "error": error[i]}
         if error[i] == "":
-            power = life.mean_specific_friction_power(energies[i], m.friction_area, duty)
+            power = life.mean_specific_friction_power(energies[i], area, duty)
             if v.life.curve_file not in curves:
                 curves[v.life.curve_file] = life.load_life_curve(v.life.curve_file)
             curve = curves[v.life.curve_file]
@@ -528,7 +650,7 @@ def batch_cycles(vehicles, profiles, drive_offs: int, interval: float, initial_t
                 row["error"] = str(exc)
                 life_s, outside = np.nan, False
             c = v.clutch
-            allowance = life.wear_allowance(c.faces, v.life.rivet_allowance, m.friction_area / c.faces)
+            allowance = life.wear_allowance(c.faces, v.life.rivet_allowance, area / c.faces)
             wear = life.wear_volume(allowance, duty, life_s)
             row.update({"mean_specific_friction_power_W_per_cm2": power / 1e4, "life_h": life_s / 3600.0,
                         "life_extrapolated": bool(outside), "wear_mm3": wear * 1e9,

@@ -64,33 +64,29 @@ def reduced_state_matrices(input_inertia, final_drive_inertia, vehicle_inertia,
                            drive_stiffness, drive_damping, held=False):
     """State-space matrices of the reduced driveline, dx/dt = A x + B u (Eqs. 25-28, consistent form).
 
-    All arguments are already reduced to the input shaft.  With ``held`` the
-    vehicle is held at rest (no roll-back): the wheel-side speed does not change.
+    All arguments are already reduced to the input shaft and broadcast
+    against each other (one system per element).  With ``held`` the vehicle
+    is held at rest (no roll-back): the wheel-side speed does not change.
 
     Returns
     -------
-    A : ndarray, shape (5, 5)
-    B : ndarray, shape (5, 2)
+    A : ndarray, shape broadcast(arguments) + (5, 5)
+    B : ndarray, shape broadcast(arguments) + (5, 2)
         Columns: input-shaft torque, reduced resistance torque.
     """
     i_t, i_d, i_v = input_inertia, final_drive_inertia, vehicle_inertia
     k_p, c_p, k_d, c_d = propeller_stiffness, propeller_damping, drive_stiffness, drive_damping
-    A = np.array([
-        # ω_T        δ_P        ω_D                 δ_D        ω_W
-        [-c_p / i_t, -k_p / i_t, c_p / i_t,          0.0,        0.0],
-        [1.0,         0.0,       -1.0,               0.0,        0.0],
-        [c_p / i_d,   k_p / i_d, -(c_p + c_d) / i_d, -k_d / i_d, c_d / i_d],
-        [0.0,         0.0,        1.0,               0.0,       -1.0],
-        [0.0,         0.0,        c_d / i_v,         k_d / i_v, -c_d / i_v],
-    ])
-    B = np.array([
-        [1.0 / i_t, 0.0],
-        [0.0, 0.0],
-        [0.0, 0.0],
-        [0.0, 0.0],
-        [0.0, -1.0 / i_v],
-    ])
-    if held:
-        A[4, :] = 0.0
-        B[4, :] = 0.0
+    shape = np.broadcast(i_t, i_d, i_v, k_p, c_p, k_d, c_d).shape
+    A = np.zeros(shape + (5, 5))
+    B = np.zeros(shape + (5, 2))
+    # Rows: ω_T, δ_P, ω_D, δ_D, ω_W; columns the same states.
+    A[..., 0, 0], A[..., 0, 1], A[..., 0, 2] = -c_p / i_t, -k_p / i_t, c_p / i_t
+    A[..., 1, 0], A[..., 1, 2] = 1.0, -1.0
+    A[..., 2, 0], A[..., 2, 1], A[..., 2, 2] = c_p / i_d, k_p / i_d, -(c_p + c_d) / i_d
+    A[..., 2, 3], A[..., 2, 4] = -k_d / i_d, c_d / i_d
+    A[..., 3, 2], A[..., 3, 4] = 1.0, -1.0
+    B[..., 0, 0] = 1.0 / i_t
+    if not held:
+        A[..., 4, 2], A[..., 4, 3], A[..., 4, 4] = c_d / i_v, k_d / i_v, -c_d / i_v
+        B[..., 4, 1] = -1.0 / i_v
     return A, B

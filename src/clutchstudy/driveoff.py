@@ -31,8 +31,25 @@ from .parameters import VehicleSpec
 MAX_DRIVEOFF_TIME = 30.0
 #: Relative tolerance of the paper's stopping rule, 1 % (Eq. 4).
 SLIP_TIME_TOLERANCE = 0.01
-#: Relative tolerance on the fixed-point residual (calculated minus assumed slip time) this study solves to.
+#: Relative tolerance on the distance to the fixed point this study solves to.
+#: The distance is estimated as residual / slope of the residual (the next
+#: secant step), not the residual alone: the calculated slip time grows at up
+#: to 0.95 of the assumed one, so a residual of 1e-4 can leave the zone 2e-3
+#: from the fixed point (the paper's rule, erratum 14, fails the same way).
 FIXED_POINT_TOLERANCE = 1e-4
+
+
+def fixed_point_settled(residual, slip, gradient, tolerance=FIXED_POINT_TOLERANCE):
+    """Whether a fixed-point search is within FIXED_POINT_TOLERANCE of the fixed point.
+
+    ``gradient`` is d(residual)/d(zone) from the last two points; the
+    estimated distance |residual / gradient| must be below ``tolerance``
+    times the slip time (and the residual itself too, where the slope is
+    steeper than 1; a gradient that is not finite leaves the residual test).
+    Works on arrays (the batch) as on floats.
+    """
+    scale = np.minimum(1.0, np.abs(gradient))
+    return np.abs(residual) < tolerance * slip * np.where(np.isfinite(scale), scale, 1.0)
 MAX_ITERATIONS = 50
 
 
@@ -89,18 +106,21 @@ def simulate(model: DriveOffModel, profile: int, zone_duration: float, temperatu
     zone_force = clutch.cushion_force(travel, v.clutch.cushion_travel, v.clutch.cushion_force)
     end_force = float(clutch.cushion_force(v.driver.modulation_end_travel, v.clutch.cushion_travel,
                                            v.clutch.cushion_force))
-    history = np.empty((int(max_time / dt) + 1, len(COLUMNS)))
+    max_steps = int(max_time / dt)
+    history = np.empty((max_steps + 1, len(COLUMNS)))
     red = model.reduced
     c = v.clutch
     e = v.engine
-    status, rows, lock_time = integrate_driveoff(
+    # Step by step through the lock-up check too (hold stride 1), so the time series is uniform.
+    status, rows, lock_time, energy = integrate_driveoff(
         history, dt, zone_force, end_force, model.torque_per_unit_force,
         c.friction_coefficient, c.fade_temperature, c.fade_rate, c.minimum_friction_coefficient,
         e.inertia, e.full_load_speed, e.full_load_torque, float(e.full_load_speed[0]), v.driver.launch_speed,
         model.driveline_phi, model.driveline_gamma, red.input_inertia,
         red.propeller_stiffness, red.propeller_damping, red.drive_stiffness, red.drive_damping,
         *model.resistance, model.thermal_phi, model.thermal_gamma, temps0, v.road.ambient_temperature,
-        int(round(model.lockup_hold_time / dt)))
+        int(round(model.lockup_hold_time / dt)), 1, model.driveline_phi[2:], model.driveline_gamma[2:],
+        model.thermal_phi, model.thermal_gamma, max_steps, True)
     history = history[:rows]
     if status == STALLED:
         t = history[-1, 0]
@@ -114,9 +134,7 @@ def simulate(model: DriveOffModel, profile: int, zone_duration: float, temperatu
             f"no synchronisation within {max_time:.0f} s (modulation zone {zone_duration:.2f} s, profile "
             f"{profile}): the clutch capacity at the end of the modulation zone cannot move the truck on this "
             f"grade, or the lock-up never holds", kind="no-synchronisation")
-    lock_row = int(lock_time / dt) + 1
-    return Simulation(zone_duration=zone_duration, slip_time=lock_time,
-                      energy=float(history[min(lock_row, rows - 1), COL["energy_J"]]), history=history)
+    return Simulation(zone_duration=zone_duration, slip_time=lock_time, energy=float(energy), history=history)
 
 
 @dataclass
@@ -203,7 +221,9 @@ def find_fixed_point(calculated, first_guess: float, tolerance: float = FIXED_PO
     """Solve t = calculated(t) for the modulation-zone duration t.
 
     Secant method on calculated(t) - t, its second point the paper's mean
-    update (Eq. 4); brentq on a bracket if a secant step fails.
+    update (Eq. 4), stopped when the next step would move the zone by less
+    than ``tolerance`` relative (:func:`fixed_point_settled`); brentq on a bracket if a
+    secant step fails.
 
     Returns
     -------
@@ -224,11 +244,13 @@ def find_fixed_point(calculated, first_guess: float, tolerance: float = FIXED_PO
     zone = first_guess + 0.5 * prev_residual  # the paper's mean update gives the second point
     for _ in range(max_iterations):
         residual = residual_at(zone)
-        if abs(residual) < tolerance * trace[-1][1]:
+        moved = residual != prev_residual and zone != prev_zone
+        gradient = (residual - prev_residual) / (zone - prev_zone) if moved else np.nan
+        if fixed_point_settled(residual, trace[-1][1], gradient, tolerance):
             return zone, True, "secant", trace
-        if residual == prev_residual:
+        if not moved:
             break
-        step = residual * (zone - prev_zone) / (residual - prev_residual)
+        step = residual / gradient
         prev_zone, prev_residual, zone = zone, residual, zone - step
         if not np.isfinite(zone) or zone <= 0.0:
             break

@@ -88,20 +88,35 @@ def integrate_driveoff(history, dt, zone_force, end_force, torque_per_force,
                        mu_nominal, fade_temperature, fade_rate, mu_minimum,
                        engine_inertia, wot_speed, wot_torque, stall_speed, launch_speed,
                        phi, gamma, input_inertia, k_p, c_p, k_d, c_d,
-                       res0, res1, res2, th_phi, th_gamma, temps0, ambient, hold_steps):
-    """Integrate one drive-off from rest; fill ``history`` row by row.
+                       res0, res1, res2, th_phi, th_gamma, temps0, ambient, hold_steps,
+                       hold_stride, hold_phi, hold_gamma, hold_th_phi, hold_th_gamma, max_steps, every_step):
+    """Integrate one drive-off from rest, at most ``max_steps`` steps; fill ``history``.
+
+    With ``every_step`` a row per step end (the time series, ``max_steps``
+    + 1 rows needed); without, only the start and the final state (rows 0
+    and 1), which is all a batch keeps.
+
+    Once the modulation zone is over and the clutch is locked, the lock-up
+    check may advance ``hold_stride`` steps at a time with ``hold_phi`` and
+    ``hold_gamma`` (the locked modes, moving and held, discretised over the
+    longer step) and ``hold_th_phi``/``hold_th_gamma`` (the thermal network
+    over it).  A long step whose end breaks the lock is not taken: the
+    integration goes on step by step from its start, as with
+    ``hold_stride`` 1, so the break is found at the step where it happens.
 
     Returns
     -------
     status : int
         SYNCHRONISED, STALLED (engine below its lowest mapped speed) or
-        TIMED_OUT (no lasting lock-up within the rows of ``history``).
+        TIMED_OUT (no lasting lock-up within ``max_steps`` steps).
     rows : int
         Rows of ``history`` filled.
     lock_time : float
         Time the lasting lock-up began, s (interpolated within the step).
+    lock_energy : float
+        Friction energy at the end of the step after the lock began, J
+        (the clutch energy of the drive-off).
     """
-    max_steps = history.shape[0] - 1
     n_zone = zone_force.shape[0]
     x = np.zeros(5)
     x_new = np.zeros(5)
@@ -111,12 +126,16 @@ def integrate_driveoff(history, dt, zone_force, end_force, torque_per_force,
     locked = False
     held = True
     lock_time = -1.0
+    lock_energy = np.nan
     locked_steps = 0
     energy = 0.0
     inertia_sum = engine_inertia + input_inertia
+    fine_until = 0  # a long hold step broke the lock: step by step until here
     _record(history, 0, 0.0, w_e, x, 0.0, _interp(w_e, wot_speed, wot_torque), 0.0, 0.0,
             zone_force[0] if n_zone > 0 else end_force, temps, locked, held, res0)
-    for k in range(max_steps):
+    row = 0
+    k = 0
+    while k < max_steps:
         t = k * dt
         force = zone_force[k] if k < n_zone else end_force
         mu = _friction_coefficient(temps[0], mu_nominal, fade_temperature, fade_rate, mu_minimum)
@@ -126,7 +145,19 @@ def integrate_driveoff(history, dt, zone_force, end_force, torque_per_force,
         t_engine = _interp(w_e, wot_speed, wot_torque)
         mode = (2 if locked else 0) + (1 if held else 0)
         power = 0.0
-        if locked:
+        energy_before = energy
+        steps = 1
+        if locked and hold_stride > 1 and k >= n_zone and k >= fine_until and k + hold_stride <= max_steps:
+            _advance(hold_phi[mode - 2], hold_gamma[mode - 2], x, t_engine, t_res, x_new)
+            torque_prop = k_p * x_new[1] + c_p * (x_new[0] - x_new[2])
+            t_clutch = (input_inertia * t_engine + engine_inertia * torque_prop) / inertia_sum
+            if abs(t_clutch) > capacity:
+                fine_until = k + hold_stride
+                continue
+            steps = hold_stride
+            w_e_new = x_new[0]
+            locked_steps += hold_stride
+        elif locked:
             _advance(phi[mode], gamma[mode], x, t_engine, t_res, x_new)
             w_e_new = x_new[0]
             torque_prop = k_p * x_new[1] + c_p * (x_new[0] - x_new[2])
@@ -163,9 +194,18 @@ def integrate_driveoff(history, dt, zone_force, end_force, torque_per_force,
             else:
                 power = 0.5 * t_clutch * (slip_old + slip_new)
         energy += power * dt
-        for i in range(3):
-            temps_new[i] = th_phi[i, 0] * temps[0] + th_phi[i, 1] * temps[1] + th_phi[i, 2] * temps[2] \
-                + th_gamma[i, 0] * power + th_gamma[i, 1] * ambient
+        if locked and locked_steps == 0:
+            # The energy at the end of the step after the lock (locked, no more
+            # friction power), rounding the lock time down to its step.
+            lock_energy = energy_before if int(lock_time / dt) + 1 <= k else energy
+        if steps == 1:
+            for i in range(3):
+                temps_new[i] = th_phi[i, 0] * temps[0] + th_phi[i, 1] * temps[1] + th_phi[i, 2] * temps[2] \
+                    + th_gamma[i, 0] * power + th_gamma[i, 1] * ambient
+        else:
+            for i in range(3):
+                temps_new[i] = hold_th_phi[i, 0] * temps[0] + hold_th_phi[i, 1] * temps[1] \
+                    + hold_th_phi[i, 2] * temps[2] + hold_th_gamma[i, 1] * ambient
         for i in range(3):
             temps[i] = temps_new[i]
         if held:
@@ -179,9 +219,11 @@ def integrate_driveoff(history, dt, zone_force, end_force, torque_per_force,
         for i in range(5):
             x[i] = x_new[i]
         w_e = w_e_new
-        _record(history, k + 1, t + dt, w_e, x, t_clutch, t_engine, power, energy, force, temps, locked, held, t_res)
+        k += steps
+        row = row + 1 if every_step else 1
+        _record(history, row, t + steps * dt, w_e, x, t_clutch, t_engine, power, energy, force, temps, locked, held, t_res)
         if w_e < stall_speed:
-            return STALLED, k + 2, lock_time
+            return STALLED, row + 1, lock_time, lock_energy
         if locked and locked_steps >= hold_steps:
-            return SYNCHRONISED, k + 2, lock_time
-    return TIMED_OUT, max_steps + 1, lock_time
+            return SYNCHRONISED, row + 1, lock_time, lock_energy
+    return TIMED_OUT, row + 1, lock_time, lock_energy

@@ -5,12 +5,13 @@ this module only wires them together for one vehicle (no new physics).
 """
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
 
 from . import clutch, driveline, resistance, thermal
-from .parameters import VehicleSpec
+from .parameters import VehicleSpec, stack_parameters
 from .statespace import zero_order_hold
 
 #: Integration step of the drive-off, s.  The driveline is discretised
@@ -91,14 +92,20 @@ def _reduced_resistance(vehicle, red, reduced_wheel_speed):
 def resistance_polynomial(vehicle: VehicleSpec, red: ReducedDriveline):
     """Coefficients (c0, c1, c2) with T_R,R = c0 + c1 ω_W + c2 ω_W², exact.
 
+    Floats for one vehicle, arrays for a stacked one
+    (:func:`clutchstudy.parameters.stack_parameters`).
+
     Eqs. 13-20 are a quadratic in speed (rolling linear, aerodynamic
     quadratic), so three evaluations of the resistance functions determine it.
     """
-    speeds = np.array([0.0, 1.0, 2.0])
+    # Speeds along a leading axis, so that a stacked vehicle gives one polynomial per member.
+    speeds = np.array([0.0, 1.0, 2.0]).reshape((3,) + (1,) * np.ndim(red.total_ratio))
     t0, t1, t2 = _reduced_resistance(vehicle, red, speeds)
     c2 = (t2 - 2.0 * t1 + t0) / 2.0
     c1 = t1 - t0 - c2
-    return float(t0), float(c1), float(c2)
+    if np.ndim(t0) == 0:
+        return float(t0), float(c1), float(c2)
+    return t0, c1, c2
 
 
 @dataclass(frozen=True)
@@ -120,45 +127,49 @@ class DriveOffModel:
     lockup_hold_time: float  #: s, see :func:`lockup_hold_time`
 
 
-def driveline_modes(red: ReducedDriveline, engine_inertia: float, step: float):
+def driveline_modes(red: ReducedDriveline, engine_inertia, step: float):
     """Discrete driveline for the four clutch/vehicle modes.
 
     Locked, the engine turns with the input shaft, so its inertia joins I_T
     and the input torque is the engine's; held, the vehicle does not move.
+    ``red`` may hold arrays (one driveline per element, see
+    :func:`build_models`); the modes are then stacked along axis -3.
+
+    Returns
+    -------
+    phi : ndarray, shape red.shape + (4, 5, 5)
+    gamma : ndarray, shape red.shape + (4, 5, 2)
     """
-    phis, gammas = [], []
-    for first_inertia in (red.input_inertia, red.input_inertia + engine_inertia):
-        for held in (False, True):
-            A, B = driveline.reduced_state_matrices(first_inertia, red.final_drive_inertia, red.vehicle_inertia,
-                                                    red.propeller_stiffness, red.propeller_damping,
-                                                    red.drive_stiffness, red.drive_damping, held=held)
-            phi, gamma = zero_order_hold(A, B, step)
-            phis.append(phi)
-            gammas.append(gamma)
-    return np.array(phis), np.array(gammas)
+    systems = [driveline.reduced_state_matrices(first_inertia, red.final_drive_inertia, red.vehicle_inertia,
+                                                red.propeller_stiffness, red.propeller_damping,
+                                                red.drive_stiffness, red.drive_damping, held=held)
+               for first_inertia in (red.input_inertia, red.input_inertia + engine_inertia)
+               for held in (False, True)]
+    A = np.stack([a for a, _ in systems], axis=-3)
+    B = np.stack([b for _, b in systems], axis=-3)
+    return zero_order_hold(A, B, step)
 
 
 #: Shortest hold that counts as a lasting lock-up when the locked driveline has no oscillatory mode, s.
 MINIMUM_HOLD_TIME = 0.2
 
 
-def lockup_hold_time(red: ReducedDriveline, engine_inertia: float) -> float:
+def lockup_hold_time(red: ReducedDriveline, engine_inertia):
     """How long a lock-up must hold to count as the synchronisation, s.
 
     One period of the slowest torsional mode of the locked driveline (engine
     and input shaft against the vehicle through the drive shafts): by then the
     wind-up that a fast engagement stores has swung back once, so a lock that
     survives it is not the brief first touch of a light input shaft
-    (NOTES, pitfalls).  About 1.7 s for the reference truck in first gear.
+    (NOTES, pitfalls).  About 1.5 s for the reference truck in first gear.
+    Broadcasts over a ``red`` holding arrays.
     """
     A, _ = driveline.reduced_state_matrices(red.input_inertia + engine_inertia, red.final_drive_inertia,
                                             red.vehicle_inertia, red.propeller_stiffness, red.propeller_damping,
                                             red.drive_stiffness, red.drive_damping)
     frequencies = np.abs(np.linalg.eigvals(A).imag)
-    oscillatory = frequencies[frequencies > 1e-9]
-    if oscillatory.size == 0:
-        return MINIMUM_HOLD_TIME
-    return max(MINIMUM_HOLD_TIME, 2.0 * np.pi / oscillatory.min())
+    slowest = np.where(frequencies > 1e-9, frequencies, np.inf).min(axis=-1)
+    return np.maximum(MINIMUM_HOLD_TIME, 2.0 * np.pi / slowest)
 
 
 def thermal_network(vehicle: VehicleSpec, cooling: bool):
@@ -172,27 +183,122 @@ def thermal_network(vehicle: VehicleSpec, cooling: bool):
     return thermal.network_matrices(*capacities, *conductances, th.plate_heat_fraction)
 
 
-def build_model(vehicle: VehicleSpec, step: float = DEFAULT_STEP) -> DriveOffModel:
-    """Everything the integrator needs for ``vehicle`` at integration step ``step``."""
-    red = reduce_driveline(vehicle)
-    c = vehicle.clutch
-    r_mean = clutch.mean_radius(c.outer_radius, c.inner_radius, c.mean_radius_model)
-    phis, gammas = driveline_modes(red, vehicle.engine.inertia, step)
-    a_slip, b_slip = thermal_network(vehicle, cooling=False)
+@dataclass(frozen=True)
+class ModelStack:
+    """The :class:`DriveOffModel` of many vehicles, every field stacked along a first axis.
+
+    What :mod:`clutchstudy.batch` integrates; :meth:`model` gives one
+    member's DriveOffModel (for the single drive-off code).
+    """
+
+    vehicles: list  #: one VehicleSpec per member
+    step: float
+    reduced: ReducedDriveline  #: each field an array of shape (n,)
+    torque_per_unit_force: np.ndarray  #: (n,)
+    friction_area: np.ndarray  #: (n,)
+    resistance: np.ndarray  #: (n, 3)
+    driveline_phi: np.ndarray  #: (n, 4, 5, 5)
+    driveline_gamma: np.ndarray  #: (n, 4, 5, 2)
+    thermal_phi: np.ndarray  #: (n, 3, 3)
+    thermal_gamma: np.ndarray  #: (n, 3, 2)
+    thermal_a_cooling: np.ndarray  #: (n, 3, 3)
+    thermal_b_cooling: np.ndarray  #: (n, 3, 2)
+    lockup_hold_time: np.ndarray  #: (n,)
+
+    def __len__(self):
+        return len(self.vehicles)
+
+    def model(self, i: int) -> DriveOffModel:
+        """Member ``i`` as a DriveOffModel."""
+        return DriveOffModel(
+            vehicle=self.vehicles[i], step=self.step,
+            reduced=ReducedDriveline(**{f.name: float(getattr(self.reduced, f.name)[i])
+                                        for f in dataclasses.fields(ReducedDriveline)}),
+            torque_per_unit_force=float(self.torque_per_unit_force[i]), friction_area=float(self.friction_area[i]),
+            resistance=tuple(float(c) for c in self.resistance[i]),
+            driveline_phi=self.driveline_phi[i], driveline_gamma=self.driveline_gamma[i],
+            thermal_phi=self.thermal_phi[i], thermal_gamma=self.thermal_gamma[i],
+            thermal_a_cooling=self.thermal_a_cooling[i], thermal_b_cooling=self.thermal_b_cooling[i],
+            lockup_hold_time=float(self.lockup_hold_time[i]))
+
+    def take(self, indices) -> "ModelStack":
+        """The members at ``indices`` (repeats allowed), as a new stack."""
+        indices = np.asarray(indices, dtype=np.int64)
+        arrays = {f.name: getattr(self, f.name)[indices] for f in dataclasses.fields(self)
+                  if f.name not in ("vehicles", "step", "reduced")}
+        reduced = ReducedDriveline(**{f.name: getattr(self.reduced, f.name)[indices]
+                                      for f in dataclasses.fields(ReducedDriveline)})
+        return ModelStack(vehicles=[self.vehicles[i] for i in indices], step=self.step, reduced=reduced, **arrays)
+
+    @classmethod
+    def of_models(cls, models):
+        """Stack models built (or changed) one by one; they must share one step."""
+        models = list(models)
+        steps = {m.step for m in models}
+        if len(steps) != 1:
+            raise ValueError(f"models of one batch must share one step, got {sorted(steps)}")
+        return cls(vehicles=[m.vehicle for m in models], step=steps.pop(),
+                   **{f.name: (ReducedDriveline(**{r.name: np.array([getattr(m.reduced, r.name) for m in models])
+                                                   for r in dataclasses.fields(ReducedDriveline)})
+                               if f.name == "reduced" else np.array([getattr(m, f.name) for m in models]))
+                      for f in dataclasses.fields(cls) if f.name not in ("vehicles", "step")})
+
+
+def _per_member(value, n, core=0):
+    """``value`` with a first axis of n members: broadcast if it is one member's (``core`` dimensions).
+
+    Dataclasses of numbers (a ReducedDriveline) go field by field; a tuple
+    of numbers (the resistance polynomial) becomes a last axis.
+    """
+    if dataclasses.is_dataclass(value):
+        return type(value)(**{f.name: _per_member(getattr(value, f.name), n) for f in dataclasses.fields(value)})
+    if isinstance(value, tuple):
+        return np.stack([_per_member(v, n) for v in value], axis=-1)
+    value = np.asarray(value, dtype=float)
+    if value.ndim == core:
+        value = np.broadcast_to(value, (n,) + value.shape)
+    return np.ascontiguousarray(value)
+
+
+def build_model_stack(vehicles, step: float = DEFAULT_STEP) -> ModelStack:
+    """:func:`build_model` of many vehicles at once.
+
+    The vehicles are stacked (:func:`clutchstudy.parameters.stack_parameters`)
+    and every relation evaluated once for all of them; the four driveline
+    modes, the two thermal networks and the lock-up hold times of all members
+    are then discretised in one compiled call.  Members whose non-numeric
+    fields differ (another tyre, say) are reduced one by one, then stacked.
+    """
+    vehicles = list(vehicles)
+    n = len(vehicles)
+    stacked = stack_parameters(vehicles)
+    if stacked is None:
+        return ModelStack.of_models([build_model_stack([v], step).model(0) for v in vehicles])
+    c = stacked.clutch
+    red = _per_member(reduce_driveline(stacked), n)
+    engine_inertia = _per_member(stacked.engine.inertia, n)
+    phis, gammas = driveline_modes(red, engine_inertia, step)
+    a_slip, b_slip = (_per_member(m, n, core=2) for m in thermal_network(stacked, cooling=False))
     th_phi, th_gamma = thermal.discrete_network(a_slip, b_slip, step)
-    a_cool, b_cool = thermal_network(vehicle, cooling=True)
-    return DriveOffModel(
-        vehicle=vehicle,
-        reduced=red,
+    a_cool, b_cool = (_per_member(m, n, core=2) for m in thermal_network(stacked, cooling=True))
+    return ModelStack(
+        vehicles=vehicles,
         step=step,
-        torque_per_unit_force=c.faces * r_mean,
-        friction_area=clutch.friction_area(c.outer_radius, c.inner_radius, c.faces),
-        resistance=resistance_polynomial(vehicle, red),
+        reduced=red,
+        torque_per_unit_force=_per_member(
+            c.faces * clutch.mean_radius(c.outer_radius, c.inner_radius, c.mean_radius_model), n),
+        friction_area=_per_member(clutch.friction_area(c.outer_radius, c.inner_radius, c.faces), n),
+        resistance=_per_member(tuple(resistance_polynomial(stacked, red)), n),
         driveline_phi=phis,
         driveline_gamma=gammas,
-        thermal_phi=np.asarray(th_phi),
-        thermal_gamma=np.asarray(th_gamma),
-        thermal_a_cooling=np.asarray(a_cool),
-        thermal_b_cooling=np.asarray(b_cool),
-        lockup_hold_time=lockup_hold_time(red, vehicle.engine.inertia),
+        thermal_phi=th_phi,
+        thermal_gamma=th_gamma,
+        thermal_a_cooling=a_cool,
+        thermal_b_cooling=b_cool,
+        lockup_hold_time=lockup_hold_time(red, engine_inertia),
     )
+
+
+def build_model(vehicle: VehicleSpec, step: float = DEFAULT_STEP) -> DriveOffModel:
+    """Everything the integrator needs for ``vehicle`` at integration step ``step``."""
+    return build_model_stack([vehicle], step).model(0)

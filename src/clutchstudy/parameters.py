@@ -12,7 +12,7 @@ conductances W/K, specific heats J/(kg K), pressures Pa, grade as a fraction
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields, is_dataclass, replace
 
 import numpy as np
 
@@ -152,3 +152,44 @@ class VehicleSpec:
     life: Life
     #: dotted paths of the values fitted by ``clutchstudy calibrate`` (e.g. "driver.launch_speed")
     calibrated: tuple[str, ...] = field(default_factory=tuple)
+
+
+def stack_parameters(objects):
+    """Many parameter objects of one class as one, its varying numbers as arrays.
+
+    The batch's way to vectorise a sweep: a field that is the same object (or
+    an equal value) in every member stays as it is, so it broadcasts; a
+    number that varies becomes an array with one entry per member; nested
+    sections stack the same way.  The relation functions are numpy
+    functions, so a stacked :class:`VehicleSpec` computes every member at
+    once (:func:`clutchstudy.model.build_model_stack`).
+
+    Returns None when a field that is not a number varies (a different tyre
+    designation, full-load curve or mean-radius model): such members are
+    reduced one by one instead.
+    """
+    first = objects[0]
+    if all(o is first for o in objects):
+        return first
+    changed = {}
+    for f in fields(first):
+        values = [getattr(o, f.name) for o in objects]
+        head = values[0]
+        if all(v is head for v in values):
+            continue
+        if is_dataclass(head):
+            stacked = stack_parameters(values)
+            if stacked is None:
+                return None
+            changed[f.name] = stacked
+        elif isinstance(head, (int, float)) and not isinstance(head, bool):
+            changed[f.name] = np.array(values, dtype=float)
+        elif not all(_equal(v, head) for v in values):
+            return None
+    return replace(first, **changed)
+
+
+def _equal(a, b):
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        return np.shape(a) == np.shape(b) and bool(np.all(a == b))
+    return a == b

@@ -37,14 +37,21 @@ def pedal_position(tau, profile):
         Time over the modulation zone's duration; clipped to [0, 1].
     profile : {1, 2, 3}
     """
-    tau = np.clip(tau, 0.0, 1.0)
+    if profile not in PROFILES:
+        raise ValueError(f"unknown pedal profile {profile!r}: use 1, 2 or 3")
+    return position_in_zone(np.clip(tau, 0.0, 1.0), profile)
+
+
+def position_in_zone(tau, profile):
+    """:func:`pedal_position` for τ already in [0, 1] and a valid profile.
+
+    Plain arithmetic only, so the batch's compiled loop uses it as it is.
+    """
     if profile == 1:
         return tau
     if profile == 2:
         return tau**2
-    if profile == 3:
-        return 1.0 - (1.0 - tau) ** 2
-    raise ValueError(f"unknown pedal profile {profile!r}: use 1, 2 or 3")
+    return 1.0 - (1.0 - tau) ** 2
 
 
 def pedal_speed(tau, profile):

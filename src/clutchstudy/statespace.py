@@ -2,7 +2,126 @@
 from __future__ import annotations
 
 import numpy as np
-from scipy.linalg import expm
+from numba import njit, prange
+
+#: Coefficients b_0 ... b_13 of the [13/13] Padé approximant of exp (Higham 2005, Table 2.3).
+_PADE13 = np.array([64764752532480000.0, 32382376266240000.0, 7771770303897600.0, 1187353796428800.0,
+                    129060195264000.0, 10559470521600.0, 670442572800.0, 33522128640.0, 1323241920.0,
+                    40840800.0, 960960.0, 16380.0, 182.0, 1.0])
+
+#: Largest 1-norm for which the [13/13] approximant is accurate to double precision (Higham 2005, Table 2.3).
+_THETA13 = 5.371920351148152
+
+
+@njit(cache=True)
+def _matmul(a, b, out):
+    """out = a @ b for small square matrices, without allocating."""
+    n = a.shape[0]
+    for i in range(n):
+        for j in range(n):
+            acc = 0.0
+            for k in range(n):
+                acc += a[i, k] * b[k, j]
+            out[i, j] = acc
+
+
+@njit(cache=True)
+def _solve_in_place(lhs, rhs):
+    """rhs = lhs⁻¹ rhs by Gaussian elimination with partial pivoting; lhs is overwritten."""
+    n = lhs.shape[0]
+    for col in range(n):
+        pivot = col
+        for row in range(col + 1, n):
+            if abs(lhs[row, col]) > abs(lhs[pivot, col]):
+                pivot = row
+        if pivot != col:
+            for j in range(n):
+                lhs[col, j], lhs[pivot, j] = lhs[pivot, j], lhs[col, j]
+                rhs[col, j], rhs[pivot, j] = rhs[pivot, j], rhs[col, j]
+        for row in range(col + 1, n):
+            factor = lhs[row, col] / lhs[col, col]
+            for j in range(col, n):
+                lhs[row, j] -= factor * lhs[col, j]
+            for j in range(n):
+                rhs[row, j] -= factor * rhs[col, j]
+    for col in range(n - 1, -1, -1):
+        for j in range(n):
+            acc = rhs[col, j]
+            for k in range(col + 1, n):
+                acc -= lhs[col, k] * rhs[k, j]
+            rhs[col, j] = acc / lhs[col, col]
+
+
+@njit(cache=True)
+def _expm(M, out):
+    """out = exp(M) of one square matrix by scaling and squaring with the [13/13] Padé approximant.
+
+    Higham's (2005) algorithm at its highest degree, which is accurate to
+    rounding for any norm; scipy.linalg.expm picks lower degrees for small
+    norms, which saves work on large matrices but nothing on these 3x3 to
+    7x7 ones.  Compiled and allocation-light so that a batch's matrices cost
+    about a microsecond each instead of a Python call each.
+    """
+    n = M.shape[0]
+    norm = 0.0
+    for j in range(n):
+        column = 0.0
+        for i in range(n):
+            column += abs(M[i, j])
+        norm = max(norm, column)
+    squarings = max(0, int(np.ceil(np.log2(norm / _THETA13)))) if norm > 0.0 else 0
+    work = np.empty((7, n, n))
+    A, A2, A4, A6, inner, U, V = work[0], work[1], work[2], work[3], work[4], work[5], work[6]
+    scale = 2.0 ** -squarings
+    for i in range(n):
+        for j in range(n):
+            A[i, j] = M[i, j] * scale
+    _matmul(A, A, A2)
+    _matmul(A2, A2, A4)
+    _matmul(A4, A2, A6)
+    b = _PADE13
+    # U = A (A6 (b13 A6 + b11 A4 + b9 A2) + b7 A6 + b5 A4 + b3 A2 + b1 I)
+    for i in range(n):
+        for j in range(n):
+            inner[i, j] = b[13] * A6[i, j] + b[11] * A4[i, j] + b[9] * A2[i, j]
+    _matmul(A6, inner, V)
+    for i in range(n):
+        for j in range(n):
+            V[i, j] += b[7] * A6[i, j] + b[5] * A4[i, j] + b[3] * A2[i, j] + (b[1] if i == j else 0.0)
+    _matmul(A, V, U)
+    # V = A6 (b12 A6 + b10 A4 + b8 A2) + b6 A6 + b4 A4 + b2 A2 + b0 I
+    for i in range(n):
+        for j in range(n):
+            inner[i, j] = b[12] * A6[i, j] + b[10] * A4[i, j] + b[8] * A2[i, j]
+    _matmul(A6, inner, V)
+    for i in range(n):
+        for j in range(n):
+            V[i, j] += b[6] * A6[i, j] + b[4] * A4[i, j] + b[2] * A2[i, j] + (b[0] if i == j else 0.0)
+    # out = (V - U)⁻¹ (V + U), then square it back.
+    for i in range(n):
+        for j in range(n):
+            inner[i, j] = V[i, j] - U[i, j]
+            out[i, j] = V[i, j] + U[i, j]
+    _solve_in_place(inner, out)
+    for _ in range(squarings):
+        _matmul(out, out, inner)
+        out[:, :] = inner
+
+
+@njit(parallel=True, cache=True)
+def _expm_stack(stack):
+    """exp of each matrix of a (k, n, n) stack, the matrices shared among the threads."""
+    out = np.empty_like(stack)
+    for i in prange(stack.shape[0]):
+        _expm(stack[i], out[i])
+    return out
+
+
+def matrix_exponential(M):
+    """exp(M) of a square matrix or of each matrix of a stack (..., n, n), compiled."""
+    M = np.asarray(M, dtype=float)
+    flat = np.ascontiguousarray(M.reshape((-1,) + M.shape[-2:]))
+    return _expm_stack(flat).reshape(M.shape)
 
 
 def zero_order_hold(A, B, dt):
@@ -11,25 +130,66 @@ def zero_order_hold(A, B, dt):
     One matrix exponential of the augmented matrix [[A, B], [0, 0]] dt, valid
     for any step size and for a singular A.  Exact for any step, so a stiff
     mode (the tiny reduced final-drive inertia of the driveline) costs no
-    accuracy and no stability.
+    accuracy and no stability.  Stacks of systems and of steps broadcast,
+    so many vehicles' matrices are discretised in one compiled call.
 
     Parameters
     ----------
-    A : ndarray, shape (n, n)
-    B : ndarray, shape (n, m)
+    A : ndarray, shape (..., n, n)
+    B : ndarray, shape (..., n, m)
     dt : float or array_like
-        Step(s), s; an array gives Φ and Γ stacked over its shape.
+        Step(s), s.
 
     Returns
     -------
-    Phi : ndarray, shape dt.shape + (n, n)
+    Phi : ndarray, shape broadcast(A.shape[:-2], B.shape[:-2], dt.shape) + (n, n)
         exp(A dt).
-    Gamma : ndarray, shape dt.shape + (n, m)
+    Gamma : ndarray, shape broadcast(...) + (n, m)
         The integral of exp(A s) B over [0, dt].
     """
-    n, m = B.shape
-    augmented = np.zeros((n + m, n + m))
-    augmented[:n, :n] = A
-    augmented[:n, n:] = B
-    exp = expm(np.asarray(dt, dtype=float)[..., None, None] * augmented)
+    A, B = np.asarray(A, dtype=float), np.asarray(B, dtype=float)
+    n, m = B.shape[-2:]
+    dt = np.asarray(dt, dtype=float)
+    batch = np.broadcast_shapes(A.shape[:-2], B.shape[:-2], dt.shape)
+    augmented = np.zeros(batch + (n + m, n + m))
+    augmented[..., :n, :n] = A
+    augmented[..., :n, n:] = B
+    exp = matrix_exponential(dt[..., None, None] * augmented)
     return exp[..., :n, :n], exp[..., :n, n:]
+
+
+@njit(parallel=True, cache=True)
+def _repeat_stack(Phi, Gamma, times):
+    """Φᵏ and (Σ Φʲ) Γ of each system of a (k, n, n) / (k, n, m) stack."""
+    power = np.empty_like(Phi)
+    total = np.zeros_like(Gamma)
+    for s in prange(Phi.shape[0]):
+        n, m = Gamma.shape[1], Gamma.shape[2]
+        scratch = np.empty((n, n))
+        step_total = np.empty((n, m))
+        power[s] = np.eye(n)
+        for _ in range(times):
+            # total <- Phi total + Gamma, power <- Phi power
+            for i in range(n):
+                for j in range(m):
+                    acc = Gamma[s, i, j]
+                    for k in range(n):
+                        acc += Phi[s, i, k] * total[s, k, j]
+                    step_total[i, j] = acc
+            total[s, :, :] = step_total
+            _matmul(Phi[s], power[s], scratch)
+            power[s, :, :] = scratch
+    return power, total
+
+
+def repeated_step(Phi, Gamma, times: int):
+    """The discrete system over ``times`` steps with the input held: x⁺ = Φᵏ x + (Σ Φʲ) Γ u.
+
+    Exactly the zero-order hold over the longer step, from the matrices of
+    the short one; a stack (..., n, n) of systems goes through one compiled call.
+    """
+    Phi, Gamma = np.asarray(Phi, dtype=float), np.asarray(Gamma, dtype=float)
+    batch = Phi.shape[:-2]
+    power, total = _repeat_stack(np.ascontiguousarray(Phi.reshape((-1,) + Phi.shape[-2:])),
+                                 np.ascontiguousarray(Gamma.reshape((-1,) + Gamma.shape[-2:])), int(times))
+    return power.reshape(batch + Phi.shape[-2:]), total.reshape(batch + Gamma.shape[-2:])

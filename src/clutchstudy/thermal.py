@@ -96,31 +96,31 @@ def network_matrices(C_p, C_fw, C_h, R_p, R_fw, R_h, plate_fraction):
 
     Parameters
     ----------
-    C_p, C_fw, C_h : float
+    C_p, C_fw, C_h : float or array_like
         Heat capacities, J/K.
-    R_p, R_fw, R_h : float
+    R_p, R_fw, R_h : float or array_like
         Conductances, W/K.
-    plate_fraction : float
-        Share of the friction power entering the pressure plate.
+    plate_fraction : float or array_like
+        Share of the friction power entering the pressure plate.  Arrays
+        broadcast: one network per element.
 
     Returns
     -------
-    A : ndarray, shape (3, 3)
+    A : ndarray, shape broadcast(arguments) + (3, 3)
         State matrix, 1/s.
-    B : ndarray, shape (3, 2)
+    B : ndarray, shape broadcast(arguments) + (3, 2)
         Input matrix; column 0 in K/J (per W of friction power), column 1
         in 1/s (per K of ambient temperature).
     """
-    A = np.array([
-        [-R_p / C_p, 0.0, R_p / C_p],
-        [0.0, -R_fw / C_fw, R_fw / C_fw],
-        [R_p / C_h, R_fw / C_h, -(R_p + R_fw + R_h) / C_h],
-    ])
-    B = np.array([
-        [plate_fraction / C_p, 0.0],
-        [(1.0 - plate_fraction) / C_fw, 0.0],
-        [0.0, R_h / C_h],
-    ])
+    shape = np.broadcast(C_p, C_fw, C_h, R_p, R_fw, R_h, plate_fraction).shape
+    A = np.zeros(shape + (3, 3))
+    B = np.zeros(shape + (3, 2))
+    A[..., 0, 0], A[..., 0, 2] = -R_p / C_p, R_p / C_p
+    A[..., 1, 1], A[..., 1, 2] = -R_fw / C_fw, R_fw / C_fw
+    A[..., 2, 0], A[..., 2, 1], A[..., 2, 2] = R_p / C_h, R_fw / C_h, -(R_p + R_fw + R_h) / C_h
+    B[..., 0, 0] = plate_fraction / C_p
+    B[..., 1, 0] = (1.0 - plate_fraction) / C_fw
+    B[..., 2, 1] = R_h / C_h
     return A, B
 
 
@@ -135,18 +135,18 @@ def discrete_network(A, B, dt):
 
     Parameters
     ----------
-    A : ndarray, shape (3, 3)
-        State matrix from :func:`network_matrices`, 1/s.
-    B : ndarray, shape (3, 2)
+    A : ndarray, shape (..., 3, 3)
+        State matrix from :func:`network_matrices`, 1/s (a stack of networks broadcasts).
+    B : ndarray, shape (..., 3, 2)
         Input matrix from :func:`network_matrices`.
     dt : float
         Step, s.
 
     Returns
     -------
-    Phi : ndarray, shape (3, 3)
+    Phi : ndarray, shape (..., 3, 3)
         State transition matrix exp(A dt).
-    Gamma : ndarray, shape (3, 2)
+    Gamma : ndarray, shape (..., 3, 2)
         Input matrix of the step, the integral of exp(A s) B over [0, dt].
     """
     return zero_order_hold(A, B, float(dt))
