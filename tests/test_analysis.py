@@ -139,3 +139,16 @@ def test_errata_effects_table(truck):
     assert slip["uniform wear"] > slip["uniform pressure (corrected, used)"]
     housing = e[e["quantity"].str.startswith("housing")].set_index("variant")["value"]
     assert housing["as printed"] < housing["corrected (used)"]
+
+
+def test_design_grid_reference_cell_is_the_single_duty_cycle(truck):
+    """The book's analyses run the batch with the single drive-off's numerics: the reference design's
+    cell is run_cycle's §4.2 case to the last digit, so it sits on the calibrated life (53.9 h)."""
+    from clutchstudy.calibration import section42_paper, section42_start
+    from clutchstudy.cycle import run_cycle
+    grid = analysis.design_grid(truck, [truck.thermal.plate_mass], [60])
+    case = section42_paper(60)
+    single = run_cycle(truck, 1, case["drive_offs"], 60.0, initial_temperatures=section42_start(truck))
+    assert grid["life_h"].iloc[0] == single.life_s / 3600.0
+    assert grid["life_h"].iloc[0] == pytest.approx(case["life_s"] / 3600.0, rel=1e-4)
+    assert not grid["life_extrapolated"].iloc[0]

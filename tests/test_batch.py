@@ -4,7 +4,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from clutchstudy.batch import batch_cycles, batch_driveoffs, batch_throughput
+from clutchstudy.batch import batch_benchmark, batch_cycles, batch_driveoffs
 from clutchstudy.calibration import with_parameters
 from clutchstudy.cycle import run_cycle
 from clutchstudy.driveoff import LaunchError, simulate, simulate_driveoff
@@ -158,9 +158,11 @@ def test_bad_inputs(truck):
         batch_driveoffs([], 1)
 
 
-def test_throughput_is_measured(truck):
-    rate = batch_throughput(n=3, vehicle=truck, iterate=False)
-    assert np.isfinite(rate) and rate > 0
+def test_benchmark_reports_its_figures(truck):
+    figures = batch_benchmark(n=6, repeats=1, vehicle=truck, sample=2)
+    assert figures["batch_driveoffs_per_s"] > 0 and figures["batch_exact_driveoffs_per_s"] > 0
+    assert figures["batch_runs_per_driveoff"] >= 2 and figures["batch_presolve_runs_per_driveoff"] >= 2
+    assert 0 <= figures["batch_max_rel_deviation"] < AGREEMENT
 
 
 def test_paper_solver_matches_paper_iteration(truck):

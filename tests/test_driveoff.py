@@ -200,6 +200,21 @@ def test_fixed_point_is_solved_to_its_tolerance(truck_file, profile):
         assert run.slip_time == pytest.approx(tight.slip_time, rel=1e-4)
 
 
+def test_a_slip_time_map_without_fixed_point_is_not_called_converged():
+    """The medium truck, 10 % lighter on an 8 % grade, profile 2: near a 1.04 s zone the lock holds for
+    one zone and breaks for the next, so the calculated slip time jumps from 1.04 s to 1.23 s and no
+    zone equals its slip.  brentq closes in on the jump; the result must say it is not a fixed point."""
+    from clutchstudy.calibration import with_parameters
+    medium = load_vehicle(Path(__file__).resolve().parents[1] / "data" / "vehicles" / "medium-truck.yaml")
+    lighter = with_parameters(medium, {"vehicle.mass": medium.body.mass * 0.9, "road.grade": 0.08})
+    result = simulate_driveoff(lighter, 2)
+    assert result.method == "brentq" and not result.converged
+    assert abs(result.slip_time - result.simulation.zone_duration) > 1e-3 * result.slip_time
+    jumps = [calculated for zone, calculated in result.iteration_history
+             if abs(zone - result.simulation.zone_duration) < 1e-3]
+    assert max(jumps) - min(jumps) > 0.1
+
+
 def test_stall_is_reported(truck):
     grabby = replace(replace(truck, "clutch", friction_coefficient=0.9), "driver", modulation_end_travel=1.0e-3)
     with pytest.raises(LaunchError) as info:

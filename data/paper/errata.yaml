@@ -27,7 +27,7 @@
   resolution: >-
     The paper's procedure (the mean update, stopping below 1 %) is kept as
     clutchstudy.driveoff.paper_iteration; the study itself solves for the fixed point
-    (secant method to 0.01 %, brentq as a safeguard), because the 1 % rule stops
+    (secant method to within 0.01 % of it, brentq as a safeguard), because the 1 % rule stops
     short of it (erratum 14). The solver reports its iterations and whether it converged.
 
 - id: 3
@@ -184,8 +184,10 @@
     from the fixed point; where it stops depends on the first guess
     (tests/test_driveoff.py shows the gap).
   resolution: >-
-    Found in this study. Every result uses the fixed point solved to 0.01 %; the
-    paper's rule is available for comparison (clutchstudy.driveoff.paper_iteration).
+    Found in this study. Every result uses the fixed point solved to within 0.01 %,
+    the distance estimated from the secant's slope (a residual test alone would stop
+    up to 0.2 % away where the slope is 0.95, as for profile 2); the paper's rule is
+    available for comparison (clutchstudy.driveoff.paper_iteration).
 
 - id: 15
   where: Table 1, profile 1, wear percentage

@@ -1,10 +1,11 @@
 """Studies beyond the paper: sensitivity, driver variability, design space, errata (issue 7).
 
 Small functions the "Beyond the paper" pages call.  All of them run the
-lead's drive-off model through :mod:`clutchstudy.batch`, which reproduces
-:func:`clutchstudy.driveoff.simulate_driveoff` and
-:func:`clutchstudy.cycle.run_cycle` member by member while running the
-members in parallel.
+lead's drive-off model through :mod:`clutchstudy.batch` with the single
+drive-off's numerics (:data:`~clutchstudy.batch.SINGLE_DRIVEOFF_NUMERICS`),
+so they reproduce :func:`clutchstudy.driveoff.simulate_driveoff` and
+:func:`clutchstudy.cycle.run_cycle` member by member, bit for bit, while
+running the members in parallel: their base cases are Table 1's numbers.
 """
 from __future__ import annotations
 
@@ -15,12 +16,22 @@ import numpy as np
 import pandas as pd
 
 from . import clutch, thermal
-from .batch import batch_cycles, batch_driveoffs
+from .batch import SINGLE_DRIVEOFF_NUMERICS, batch_cycles, batch_driveoffs
 from .calibration import get_parameter, section42_paper, section42_start, with_parameters
 from .linear import linear_model, linear_slip_time
 from .model import build_model, reduce_driveline
 from .paperdata import load_section4
 from .parameters import VehicleSpec
+
+
+def _driveoffs(*args, **kwargs):
+    """:func:`~clutchstudy.batch.batch_driveoffs` with the single drive-off's numerics."""
+    return batch_driveoffs(*args, **SINGLE_DRIVEOFF_NUMERICS, **kwargs)
+
+
+def _cycles(*args, **kwargs):
+    """:func:`~clutchstudy.batch.batch_cycles` with the single drive-off's numerics."""
+    return batch_cycles(*args, **SINGLE_DRIVEOFF_NUMERICS, **kwargs)
 
 
 # --------------------------------------------------------------------------- sensitivity
@@ -103,7 +114,7 @@ def tornado(vehicle: VehicleSpec, parameters=None, delta: float = 0.10, profile:
     members = [vehicle]
     for label in labels:
         members += [TORNADO_PARAMETERS[label](vehicle, 1.0 - delta), TORNADO_PARAMETERS[label](vehicle, 1.0 + delta)]
-    s = batch_cycles(members, profile, drive_offs, interval, extrapolate=True).summary
+    s = _cycles(members, profile, drive_offs, interval, extrapolate=True).summary
     energy = s["first_specific_energy_J_per_cm2"].to_numpy()
     life_h = s["life_h"].to_numpy()
     base_energy, base_life = energy[0], life_h[0]
@@ -210,19 +221,19 @@ def driver_monte_carlo(vehicle: VehicleSpec, n: int = 100, seed: int = 2018, int
       (extrapolation allowed and flagged).
     """
     draws = draw_driver_timing(n, seed, **draw)
-    base = batch_driveoffs([vehicle] * 3, [1, 2, 3])
+    base = _driveoffs([vehicle] * 3, [1, 2, 3])
     if base["method"].eq("failed").any():
         raise RuntimeError(f"the calibrated launch fails: {base['error'].tolist()}")
     zones = dict(zip((1, 2, 3), base["zone_duration_s"]))
     profile_zone = draws["profile"].map(zones).to_numpy()
     draws["zone_duration_s"] = profile_zone * draws["multiplier"]
-    cold = batch_driveoffs([vehicle] * n, draws["profile"].to_numpy(), zone_durations=draws["zone_duration_s"])
+    cold = _driveoffs([vehicle] * n, draws["profile"].to_numpy(), zone_durations=draws["zone_duration_s"])
     draws["slip_time_s"] = cold["slip_time_s"].to_numpy()
     draws["specific_energy_J_per_cm2"] = cold["specific_energy_J_per_cm2"].to_numpy()
     draws["error"] = cold["error"].to_numpy()
     profiles = np.tile(draws["profile"].to_numpy(), (2, 1))
     cycle_zones = np.vstack([draws["zone_duration_s"], profile_zone * draws["typical_multiplier"]])
-    run = batch_cycles([vehicle, vehicle], profiles, n, interval, zone_durations=cycle_zones, extrapolate=True)
+    run = _cycles([vehicle, vehicle], profiles, n, interval, zone_durations=cycle_zones, extrapolate=True)
     cases = ["with tail", "without tail"]
     cycles = run.summary.set_axis(pd.Index(cases, name="case"))
     per_drive = run.drive_offs.assign(case=lambda d: d["member"].map(dict(enumerate(cases)))).drop(columns="member")
@@ -235,7 +246,7 @@ def _section42_grid(vehicle, members, intervals, profile, drive_offs, plate_star
     """(interval, batch_cycles summary) for each interval of the §4.2 duty cycle run for ``members``."""
     drive_offs = section42_paper(60)["drive_offs"] if drive_offs is None else drive_offs
     temps = section42_start(vehicle, plate_start_C)
-    return [(float(interval), batch_cycles(members, profile, drive_offs, float(interval), initial_temperatures=temps,
+    return [(float(interval), _cycles(members, profile, drive_offs, float(interval), initial_temperatures=temps,
                                            extrapolate=True).summary) for interval in intervals]
 
 
@@ -374,7 +385,7 @@ def errata_effects(vehicle: VehicleSpec, profile: int = 1) -> pd.DataFrame:
              "as printed": mean_radius_as_printed(c.outer_radius, c.inner_radius)}
     base_model = build_model(vehicle)
     models = [dataclasses.replace(base_model, torque_per_unit_force=c.faces * r) for r in radii.values()]
-    runs = batch_driveoffs([vehicle] * len(models), profile, models=models)
+    runs = _driveoffs([vehicle] * len(models), profile, models=models)
     for (variant, radius), (_, run) in zip(radii.items(), runs.iterrows()):
         for quantity, unit, value in (("mean radius", "mm", radius * 1e3),
                                       (f"profile {profile} slip time", "s", run["slip_time_s"]),
@@ -383,7 +394,7 @@ def errata_effects(vehicle: VehicleSpec, profile: int = 1) -> pd.DataFrame:
             rows.append({"erratum": "1 (Eq. 3)", "quantity": quantity, "unit": unit, "variant": variant,
                          "value": value, "error": run["error"]})
     case = section42_paper(60)
-    cycle = batch_cycles([vehicle, vehicle], 1, case["drive_offs"], 60.0, initial_temperatures=section42_start(vehicle),
+    cycle = _cycles([vehicle, vehicle], 1, case["drive_offs"], 60.0, initial_temperatures=section42_start(vehicle),
                          models=[base_model, _model_with_printed_eq24(vehicle)], extrapolate=True).summary
     for variant, (_, s) in zip(("corrected (used)", "as printed"), cycle.iterrows()):
         for quantity, column in (("housing after 10 drive-offs 60 s apart", "final_housing_temp_C"),

@@ -39,7 +39,7 @@ from . import clutch, life, pedal, thermal
 from .driveoff import (FIXED_POINT_TOLERANCE, MAX_DRIVEOFF_TIME, MAX_ITERATIONS, SLIP_TIME_TOLERANCE, LaunchError, fixed_point_settled,
                        simulate, simulate_driveoff)
 from .integrator import COL, COLUMNS, SYNCHRONISED, integrate_driveoff
-from .model import ModelStack, build_model_stack
+from .model import DEFAULT_STEP, ModelStack, build_model_stack
 from .statespace import repeated_step
 from .parameters import VehicleSpec
 
@@ -62,6 +62,12 @@ BATCH_STEP = 4.0e-3
 #: is redone step by step.  16 ms is 1 % of the slowest locked mode's period
 #: (1.5 s for the reference truck), whose swing is what breaks a lock.
 HOLD_STEP = 16.0e-3
+
+#: Options that make the batch repeat :func:`clutchstudy.driveoff.simulate_driveoff`
+#: bit for bit (the single drive-off's step, every step of the lock-up
+#: check, no presolve), about three times slower than the defaults.  The
+#: book's analyses use them, so that their base cases are Table 1's numbers.
+SINGLE_DRIVEOFF_NUMERICS = {"step": DEFAULT_STEP, "hold_step": None, "presolve": False}
 
 #: Chunks of members per thread: more chunks balance members of unequal length.
 CHUNKS_PER_THREAD = 4
@@ -161,8 +167,11 @@ class _Inputs:
         self.wot_torque, _ = _same_or_padded([v.engine.full_load_torque for v in vs])
         self.cushion_travel, self.n_cushion = _same_or_padded([v.clutch.cushion_travel for v in vs])
         self.cushion_force, _ = _same_or_padded([v.clutch.cushion_force for v in vs])
-        self.end_force = np.array([np.interp(e, t[:k], f[:k]) for e, t, f, k in
-                                   zip(self.end_travel, self.cushion_travel, self.cushion_force, self.n_cushion)])
+        if all(v.clutch is vs[0].clutch for v in vs):
+            self.end_force = np.interp(self.end_travel, vs[0].clutch.cushion_travel, vs[0].clutch.cushion_force)
+        else:
+            self.end_force = np.array([np.interp(e, t[:k], f[:k]) for e, t, f, k in
+                                       zip(self.end_travel, self.cushion_travel, self.cushion_force, self.n_cushion)])
         self.stall_speed = self.wot_speed[:, 0].copy()
         self.torque_per_force = stack.torque_per_unit_force
         self.phi, self.gamma = stack.driveline_phi, stack.driveline_gamma
@@ -659,34 +668,59 @@ def batch_cycles(vehicles, profiles, drive_offs: int, interval: float, initial_t
     return BatchCycles(summary=pd.DataFrame(summary), drive_offs=table)
 
 
-def batch_throughput(n: int = 200, iterate: bool = True, threads=None, distinct_vehicles: bool = True,
-                     vehicle=None) -> float:
-    """Measured drive-offs per second of :func:`batch_driveoffs` (for ``clutchstudy bench``).
+def batch_benchmark(n: int = 1000, repeats: int = 3, vehicle=None, threads=None, sample: int = 20) -> dict:
+    """Figures of :func:`batch_driveoffs` for ``clutchstudy bench``.
 
-    ``n`` members of the reference truck (or ``vehicle``), the three profiles
-    in turn.  With ``distinct_vehicles`` each member is its own vehicle (mass
-    spread by ±5 %), so every member builds its model, as in a parameter
-    sweep; the timing includes building.  With ``iterate`` (default) each
-    counted drive-off is a complete drive-off *with its slip-time iteration*
-    (several integrations each); without it, one fixed-zone integration
-    (zone = the vehicle's initial slip time) counts as one.
+    The workload is a parameter sweep: ``n`` members, each its own vehicle
+    (the reference truck, or ``vehicle``, its laden mass spread over ±5 %),
+    the three profiles in turn, every member a complete drive-off with its
+    slip-time fixed point.  The timed call builds the members' models too;
+    making the member vehicles (the sweep's input) is not timed.  A warm-up
+    batch runs first so that compilation (or loading numba's cache) is not
+    timed, and each figure is the best of ``repeats`` runs, the usual way to
+    time code on a shared machine.
 
-    A small warm-up batch runs first so that compilation (or loading numba's
-    cache) is not timed.
+    Returns
+    -------
+    dict
+        ``batch_driveoffs_per_s`` (the defaults: 4 ms step, long lock-up
+        check steps, coarse presolve), ``batch_exact_driveoffs_per_s`` (the
+        mode that repeats :func:`~clutchstudy.driveoff.simulate_driveoff` bit
+        for bit), ``batch_runs_per_driveoff`` and
+        ``batch_presolve_runs_per_driveoff`` (integrations a member needed on
+        the batch step and on the coarse one, means), and
+        ``batch_max_rel_deviation``: the largest relative difference of slip
+        time or energy from :func:`~clutchstudy.driveoff.simulate_driveoff`
+        over ``sample`` members spread through the sweep.
     """
+    from .book import REFERENCE_VEHICLE, resolve_repo_path
     from .calibration import with_parameters
     from .vehicle import load_vehicle
-    from .book import REFERENCE_VEHICLE, resolve_repo_path
 
     base = vehicle if vehicle is not None else load_vehicle(resolve_repo_path(REFERENCE_VEHICLE))
     profiles = [1 + i % 3 for i in range(n)]
-    zones = None if iterate else base.driver.initial_slip_time
-    batch_driveoffs([base, base], [1, 2], zone_durations=zones, threads=threads)
-    start = time.perf_counter()
-    if distinct_vehicles:
-        scale = 1.0 + 0.05 * np.linspace(-1.0, 1.0, n)
-        members = [with_parameters(base, {"vehicle.mass": base.body.mass * s}) for s in scale]
-    else:
-        members = [base] * n
-    batch_driveoffs(members, profiles, zone_durations=zones, threads=threads)
-    return n / (time.perf_counter() - start)
+    members = [with_parameters(base, {"vehicle.mass": base.body.mass * s})
+               for s in 1.0 + 0.05 * np.linspace(-1.0, 1.0, n)]
+    def best(options):
+        batch_driveoffs(members[:3], profiles[:3], threads=threads, **options)
+        times, table = [], None
+        for _ in range(repeats):
+            start = time.perf_counter()
+            table = batch_driveoffs(members, profiles, threads=threads, **options)
+            times.append(time.perf_counter() - start)
+        return n / min(times), table
+
+    rate, table = best({})
+    exact_rate, _ = best(SINGLE_DRIVEOFF_NUMERICS)
+    deviation = 0.0
+    for i in np.linspace(0, n - 1, min(sample, n)).astype(int):
+        single = simulate_driveoff(members[i], profiles[i])
+        deviation = max(deviation, abs(table["slip_time_s"].iloc[i] / single.slip_time - 1.0),
+                        abs(table["energy_J"].iloc[i] / single.energy - 1.0))
+    return {
+        "batch_driveoffs_per_s": rate,
+        "batch_exact_driveoffs_per_s": exact_rate,
+        "batch_runs_per_driveoff": float(table["iterations"].mean()),
+        "batch_presolve_runs_per_driveoff": float(table["presolve_iterations"].mean()),
+        "batch_max_rel_deviation": deviation,
+    }

@@ -14,8 +14,10 @@
   apart their accepted results are.
 - ``cycle100_s``: median wall time of 100 coupled drive-offs, profile 1,
   60 s apart, with life and wear.
-- ``batch_driveoffs_per_s``: converged drive-offs per second of the batch path
-  (each with its slip-time iteration), when :mod:`clutchstudy.batch` exists.
+- ``batch_driveoffs_per_s`` and the other ``batch_`` figures: drive-offs per
+  second of a 1000-member parameter sweep through :mod:`clutchstudy.batch`,
+  each a complete drive-off with its slip-time fixed point, and how far the
+  batch is from the single drive-off (:func:`clutchstudy.batch.batch_benchmark`).
 """
 from __future__ import annotations
 
@@ -26,6 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from .baseline import reference_driveoff, simulate_reference
+from .batch import batch_benchmark
 from .cycle import run_cycle
 from .driveoff import simulate_driveoff
 from .model import build_model
@@ -67,10 +70,5 @@ def run_benchmarks(vehicle_file=REFERENCE_VEHICLE, repeats=21) -> dict:
         "cycle100_s": cycle_s,
         "cpu_count": os.cpu_count(),
     }
-    try:
-        from .batch import batch_throughput
-    except ImportError:
-        pass
-    else:
-        figures["batch_driveoffs_per_s"] = batch_throughput()
+    figures.update(batch_benchmark(vehicle=vehicle))
     return figures

@@ -43,7 +43,7 @@ def fixed_point_settled(residual, slip, gradient, tolerance=FIXED_POINT_TOLERANC
     """Whether a fixed-point search is within FIXED_POINT_TOLERANCE of the fixed point.
 
     ``gradient`` is d(residual)/d(zone) from the last two points; the
-    estimated distance |residual / gradient| must be below ``tolerance``
+    estimated distance ``abs(residual / gradient)`` must be below ``tolerance``
     times the slip time (and the residual itself too, where the slope is
     steeper than 1; a gradient that is not finite leaves the residual test).
     Works on arrays (the batch) as on floats.
@@ -229,6 +229,8 @@ def find_fixed_point(calculated, first_guess: float, tolerance: float = FIXED_PO
     -------
     zone : float
     converged : bool
+        Whether ``zone`` is a fixed point (False where the residual jumps
+        across zero instead: the slip-time map has no fixed point there).
     method : str
         "secant" or "brentq".
     trace : list of (assumed, calculated)
@@ -259,7 +261,13 @@ def find_fixed_point(calculated, first_guess: float, tolerance: float = FIXED_PO
         root = brentq(residual_at, 0.05, high, xtol=1e-5, rtol=tolerance)
     except ValueError:
         return trace[-1][0], False, "secant", trace
-    return root, True, "brentq", trace
+    # brentq also closes in on a jump of the residual across zero (the lock holds
+    # for one zone and breaks for the next), where no zone equals its slip time.
+    # At a true root its bracket leaves the residual well below ten tolerances.
+    if not any(zone == root for zone, _ in trace):
+        residual_at(root)
+    slip = next(calculated_slip for zone, calculated_slip in reversed(trace) if zone == root)
+    return root, abs(slip - root) < 10.0 * tolerance * slip, "brentq", trace
 
 
 def solve_slip_time(model: DriveOffModel, profile: int, temperatures=None, initial_guess=None,

@@ -133,7 +133,7 @@ def driveline_modes(red: ReducedDriveline, engine_inertia, step: float):
     Locked, the engine turns with the input shaft, so its inertia joins I_T
     and the input torque is the engine's; held, the vehicle does not move.
     ``red`` may hold arrays (one driveline per element, see
-    :func:`build_models`); the modes are then stacked along axis -3.
+    :func:`build_model_stack`); the modes are then stacked along axis -3.
 
     Returns
     -------
