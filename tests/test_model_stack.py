@@ -13,7 +13,8 @@ from clutchstudy.vehicle import load_vehicle
 @pytest.fixture(scope="module")
 def trucks():
     from clutchstudy.book import resolve_repo_path
-    return [load_vehicle(resolve_repo_path(f"data/vehicles/{name}.yaml")) for name in ("reference-truck", "medium-truck")]
+    return [load_vehicle(resolve_repo_path(f"data/vehicles/{name}.yaml"))
+            for name in ("reference-truck", "medium-truck")]
 
 
 def test_stacking_keeps_what_is_shared_and_stacks_what_varies(trucks):

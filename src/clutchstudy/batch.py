@@ -36,8 +36,8 @@ import pandas as pd
 from numba import njit, prange
 
 from . import clutch, life, pedal, thermal
-from .driveoff import (FIXED_POINT_TOLERANCE, MAX_DRIVEOFF_TIME, MAX_ITERATIONS, SLIP_TIME_TOLERANCE, LaunchError, fixed_point_settled,
-                       simulate, simulate_driveoff)
+from .driveoff import (FIXED_POINT_TOLERANCE, MAX_DRIVEOFF_TIME, MAX_ITERATIONS, SLIP_TIME_TOLERANCE, LaunchError,
+                       fixed_point_settled, simulate, simulate_driveoff)
 from .integrator import COL, COLUMNS, SYNCHRONISED, integrate_driveoff
 from .model import DEFAULT_STEP, ModelStack, build_model_stack
 from .statespace import repeated_step

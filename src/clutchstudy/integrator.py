@@ -221,7 +221,8 @@ def integrate_driveoff(history, dt, zone_force, end_force, torque_per_force,
         w_e = w_e_new
         k += steps
         row = row + 1 if every_step else 1
-        _record(history, row, t + steps * dt, w_e, x, t_clutch, t_engine, power, energy, force, temps, locked, held, t_res)
+        _record(history, row, t + steps * dt, w_e, x, t_clutch, t_engine, power, energy, force, temps, locked, held,
+                t_res)
         if w_e < stall_speed:
             return STALLED, row + 1, lock_time, lock_energy
         if locked and locked_steps >= hold_steps:

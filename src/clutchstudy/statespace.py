@@ -53,6 +53,21 @@ def _solve_in_place(lhs, rhs):
 
 
 @njit(cache=True)
+def _pade_part(A2, A4, A6, top, inner, out):
+    """out = A6 (b[top] A6 + b[top-2] A4 + b[top-4] A2) + b[top-6] A6 + b[top-8] A4 + b[top-10] A2 + b[top-12] I."""
+    b = _PADE13
+    n = A2.shape[0]
+    for i in range(n):
+        for j in range(n):
+            inner[i, j] = b[top] * A6[i, j] + b[top - 2] * A4[i, j] + b[top - 4] * A2[i, j]
+    _matmul(A6, inner, out)
+    for i in range(n):
+        for j in range(n):
+            out[i, j] += b[top - 6] * A6[i, j] + b[top - 8] * A4[i, j] + b[top - 10] * A2[i, j] \
+                + (b[top - 12] if i == j else 0.0)
+
+
+@njit(cache=True)
 def _expm(M, out):
     """out = exp(M) of one square matrix by scaling and squaring with the [13/13] Padé approximant.
 
@@ -79,24 +94,10 @@ def _expm(M, out):
     _matmul(A, A, A2)
     _matmul(A2, A2, A4)
     _matmul(A4, A2, A6)
-    b = _PADE13
-    # U = A (A6 (b13 A6 + b11 A4 + b9 A2) + b7 A6 + b5 A4 + b3 A2 + b1 I)
-    for i in range(n):
-        for j in range(n):
-            inner[i, j] = b[13] * A6[i, j] + b[11] * A4[i, j] + b[9] * A2[i, j]
-    _matmul(A6, inner, V)
-    for i in range(n):
-        for j in range(n):
-            V[i, j] += b[7] * A6[i, j] + b[5] * A4[i, j] + b[3] * A2[i, j] + (b[1] if i == j else 0.0)
+    # U = A (A6 (b13 A6 + b11 A4 + b9 A2) + b7 A6 + b5 A4 + b3 A2 + b1 I), V the same with the even b.
+    _pade_part(A2, A4, A6, 13, inner, V)
     _matmul(A, V, U)
-    # V = A6 (b12 A6 + b10 A4 + b8 A2) + b6 A6 + b4 A4 + b2 A2 + b0 I
-    for i in range(n):
-        for j in range(n):
-            inner[i, j] = b[12] * A6[i, j] + b[10] * A4[i, j] + b[8] * A2[i, j]
-    _matmul(A6, inner, V)
-    for i in range(n):
-        for j in range(n):
-            V[i, j] += b[6] * A6[i, j] + b[4] * A4[i, j] + b[2] * A2[i, j] + (b[0] if i == j else 0.0)
+    _pade_part(A2, A4, A6, 12, inner, V)
     # out = (V - U)⁻¹ (V + U), then square it back.
     for i in range(n):
         for j in range(n):
