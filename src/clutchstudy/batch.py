@@ -2,26 +2,28 @@
 
 Each batch member is one vehicle (e.g. a copy with one parameter changed by
 :func:`clutchstudy.calibration.with_parameters`) launched with one pedal
-profile.  The members run the lead's compiled drive-off,
-:func:`clutchstudy.integrator.integrate_driveoff`, unchanged: a numba
-``prange`` loop hands each thread a chunk of members, each member with its own
-zone force array, clutch capacity, engine map and the matrices that
-:func:`clutchstudy.model.build_model` computed for its vehicle.
+profile.  The members' models are built together
+(:func:`clutchstudy.model.build_model_stack`) and run the lead's compiled
+drive-off, :func:`clutchstudy.integrator.integrate_driveoff`, with the clamp
+forces of :func:`clutchstudy.integrator.clamp_forces`: a numba ``prange``
+loop hands each thread a chunk of members.
 
 The search for each member's modulation zone is vectorised across the
 batch: in each round every member still searching integrates once with its
 current zone, all zones are updated together and members that meet the
 criterion drop out.  The default update is the lead's
 (:func:`clutchstudy.driveoff.find_fixed_point`: secant on calculated minus
-assumed slip time, its second point Eq. 4's mean update); ``solver="paper"``
-is the paper's own mean update with its 1 % stopping rule.  The zone forces
-are built exactly as :func:`clutchstudy.driveoff.simulate` builds them, so a
-member reproduces :func:`clutchstudy.driveoff.simulate_driveoff` to rounding
-(bit for bit in the tests).  Members whose secant breaks down, and members
-whose launch fails, are handed to the lead's single drive-off code, which
-applies its brentq safeguard or raises its
-:class:`~clutchstudy.driveoff.LaunchError` (whose message becomes the
-member's ``error``).
+assumed slip time, stopped by :func:`clutchstudy.driveoff.fixed_point_settled`);
+``solver="paper"`` is the paper's own mean update with its 1 % stopping rule.
+Members whose secant breaks down, and members whose launch fails, are handed
+to the lead's single drive-off code, which applies its brentq safeguard or
+raises its :class:`~clutchstudy.driveoff.LaunchError` (whose message becomes
+the member's ``error``).
+
+By default the batch trades a little accuracy for speed (:data:`BATCH_STEP`,
+:data:`HOLD_STEP`, the presolve of :data:`PRESOLVE_FACTOR`) and stays within
+0.1 % of :func:`clutchstudy.driveoff.simulate_driveoff`; with
+:data:`SINGLE_DRIVEOFF_NUMERICS` a member repeats it bit for bit.
 """
 from __future__ import annotations
 
@@ -38,7 +40,7 @@ from numba import njit, prange
 from . import clutch, life, pedal, thermal
 from .driveoff import (FIXED_POINT_TOLERANCE, MAX_DRIVEOFF_TIME, MAX_ITERATIONS, SLIP_TIME_TOLERANCE, LaunchError,
                        fixed_point_settled, simulate, simulate_driveoff)
-from .integrator import COL, COLUMNS, SYNCHRONISED, integrate_driveoff
+from .integrator import COL, COLUMNS, SYNCHRONISED, clamp_forces, integrate_driveoff
 from .model import DEFAULT_STEP, ModelStack, build_model_stack
 from .statespace import repeated_step
 from .parameters import VehicleSpec
@@ -79,23 +81,9 @@ _TIME = COL["time_s"]
 _PLATE = COL["plate_temp_K"]
 
 
-_position_in_zone = njit(cache=True)(pedal.position_in_zone)
-
-
-@njit(cache=True)
-def _zone_force(profile, zone_duration, dt, end_travel, cushion_travel, cushion_force):
-    """Clamp force at each step's midpoint over the zone, as :func:`clutchstudy.driveoff.simulate` builds it."""
-    n_zone = int(np.ceil(zone_duration / dt))
-    force = np.empty(n_zone)
-    for k in range(n_zone):
-        tau = min(1.0, (k + 0.5) * dt / zone_duration)
-        force[k] = _position_in_zone(tau, profile) * end_travel
-    return np.interp(force, cushion_travel, cushion_force)
-
-
 @njit(parallel=True, cache=True)
 def _integrate_members(members, zones, chunks, max_steps, dt, profiles, end_travel, cushion_travel, cushion_force,
-                       n_cushion, end_force, torque_per_force, mu_nominal, fade_temperature, fade_rate, mu_minimum,
+                       n_cushion, torque_per_force, mu_nominal, fade_temperature, fade_rate, mu_minimum,
                        engine_inertia, wot_speed, wot_torque, n_wot, stall_speed, launch_speed,
                        phi, gamma, input_inertia, k_p, c_p, k_d, c_d, res, th_phi, th_gamma, temps0, ambient,
                        hold_steps, hold_stride, hold_phi, hold_gamma, hold_th_phi, hold_th_gamma,
@@ -115,10 +103,10 @@ def _integrate_members(members, zones, chunks, max_steps, dt, profiles, end_trav
         for row in range(chunk * size, min(n, (chunk + 1) * size)):
             i = members[row]
             nw, nc = n_wot[i], n_cushion[i]
-            zone_force = _zone_force(profiles[i], zones[row], dt[i], end_travel[i], cushion_travel[i, :nc],
-                                     cushion_force[i, :nc])
+            zone_force, end_force = clamp_forces(profiles[i], zones[row], dt[i], end_travel[i],
+                                                 cushion_travel[i, :nc], cushion_force[i, :nc])
             result, filled, t_lock, q = integrate_driveoff(
-                history, dt[i], zone_force, end_force[i],
+                history, dt[i], zone_force, end_force,
                 torque_per_force[i], mu_nominal[i], fade_temperature[i], fade_rate[i], mu_minimum[i],
                 engine_inertia[i], wot_speed[i, :nw], wot_torque[i, :nw], stall_speed[i], launch_speed[i],
                 phi[i], gamma[i], input_inertia[i], k_p[i], c_p[i], k_d[i], c_d[i],
@@ -133,19 +121,18 @@ def _integrate_members(members, zones, chunks, max_steps, dt, profiles, end_trav
 
 
 def _padded(tables):
-    """Ragged 1-D tables as one zero-padded 2-D array and their lengths."""
+    """Per-member 1-D tables as one zero-padded (n, length) array and their lengths.
+
+    The usual sweep shares one table (the same engine map, the same cushion
+    curve) among all members; it is tiled without a loop.
+    """
+    if all(t is tables[0] for t in tables):
+        return np.tile(tables[0], (len(tables), 1)), np.full(len(tables), len(tables[0]), dtype=np.int64)
     lengths = np.array([len(t) for t in tables], dtype=np.int64)
     out = np.zeros((len(tables), lengths.max()))
     for i, t in enumerate(tables):
         out[i, :lengths[i]] = t
     return out, lengths
-
-
-def _same_or_padded(tables):
-    """Per-member 1-D tables as a (n, length) array and the lengths; one table shared by all is tiled."""
-    if all(t is tables[0] for t in tables):
-        return np.tile(tables[0], (len(tables), 1)), np.full(len(tables), len(tables[0]), dtype=np.int64)
-    return _padded(tables)
 
 
 class _Inputs:
@@ -163,15 +150,10 @@ class _Inputs:
         self.engine_inertia = np.array([v.engine.inertia for v in vs])
         self.launch_speed = np.array([v.driver.launch_speed for v in vs])
         self.ambient = np.array([v.road.ambient_temperature for v in vs])
-        self.wot_speed, self.n_wot = _same_or_padded([v.engine.full_load_speed for v in vs])
-        self.wot_torque, _ = _same_or_padded([v.engine.full_load_torque for v in vs])
-        self.cushion_travel, self.n_cushion = _same_or_padded([v.clutch.cushion_travel for v in vs])
-        self.cushion_force, _ = _same_or_padded([v.clutch.cushion_force for v in vs])
-        if all(v.clutch is vs[0].clutch for v in vs):
-            self.end_force = np.interp(self.end_travel, vs[0].clutch.cushion_travel, vs[0].clutch.cushion_force)
-        else:
-            self.end_force = np.array([np.interp(e, t[:k], f[:k]) for e, t, f, k in
-                                       zip(self.end_travel, self.cushion_travel, self.cushion_force, self.n_cushion)])
+        self.wot_speed, self.n_wot = _padded([v.engine.full_load_speed for v in vs])
+        self.wot_torque, _ = _padded([v.engine.full_load_torque for v in vs])
+        self.cushion_travel, self.n_cushion = _padded([v.clutch.cushion_travel for v in vs])
+        self.cushion_force, _ = _padded([v.clutch.cushion_force for v in vs])
         self.stall_speed = self.wot_speed[:, 0].copy()
         self.torque_per_force = stack.torque_per_unit_force
         self.phi, self.gamma = stack.driveline_phi, stack.driveline_gamma
@@ -217,7 +199,7 @@ class _Inputs:
         end_temps = np.full((n, 3), np.nan)
         duration = np.full(n, np.nan)
         _integrate_members(members, zone_durations, min(chunks, len(members)), self.max_steps, self.dt, self.profiles,
-                           self.end_travel, self.cushion_travel, self.cushion_force, self.n_cushion, self.end_force,
+                           self.end_travel, self.cushion_travel, self.cushion_force, self.n_cushion,
                            self.torque_per_force, self.mu_nominal, self.fade_temperature, self.fade_rate,
                            self.mu_minimum, self.engine_inertia, self.wot_speed, self.wot_torque, self.n_wot,
                            self.stall_speed, self.launch_speed, self.phi, self.gamma, self.input_inertia,
@@ -284,11 +266,11 @@ def _failure_text(model, profile, zone, temps):
 SOLVERS = ("secant", "paper", "imposed")
 
 
-def _search(inputs, solver, first, chunks, max_iterations, slope=None, tolerance=FIXED_POINT_TOLERANCE):
+def _search(inputs, solver, first, chunks, max_iterations, slope, tolerance=FIXED_POINT_TOLERANCE):
     """The rounds of the zone search: every member still searching integrates once a round.
 
-    ``slope``, where finite, is each member's expected d(residual)/d(zone)
-    (from the coarse presolve): the second point is then the Newton step
+    ``slope``, where finite, is a member's expected d(residual)/d(zone)
+    (from the coarse presolve): its second point is then the Newton step
     with it instead of the mean update.  Returns the per-member results, the
     masks done, failed and stuck, the last zones and the last residual slopes.
     """
@@ -328,7 +310,7 @@ def _search(inputs, solver, first, chunks, max_iterations, slope=None, tolerance
                 if k == 0:
                     # The first point's successor: the Newton step with the presolve's
                     # slope where there is one, else the paper's mean update.
-                    guided = slope[here] if slope is not None else np.full(here.size, np.nan)
+                    guided = slope[here]
                     new_zone = np.where(np.isfinite(guided), zone[here] - residual / guided,
                                         zone[here] + 0.5 * residual)
                 else:
@@ -383,14 +365,14 @@ def _solve(inputs, temps, solver, first, threads, presolve, max_iterations=MAX_I
     stack = inputs.stack
     n = len(stack)
     inputs.temps0 = temps
-    start, slope = first, None
+    start, slope = first, np.full(n, np.nan)
     coarse_runs = np.zeros(n, dtype=np.int64)
     with _threads(threads) as count:
         chunks = count * CHUNKS_PER_THREAD
         if presolve and solver == "secant":
             coarse = inputs.coarsened(PRESOLVE_FACTOR)
-            c_out, c_done, _, _, c_zone, c_slope = _search(coarse, "secant", first, chunks, max_iterations,
-                                                           tolerance=PRESOLVE_TOLERANCE)
+            c_out, c_done, _, _, c_zone, c_slope = _search(coarse, "secant", first, chunks, max_iterations, slope,
+                                                           PRESOLVE_TOLERANCE)
             coarse_runs = c_out["iterations"]
             trusted = c_done & (c_slope >= _TRUSTED_SLOPE[0]) & (c_slope <= _TRUSTED_SLOPE[1])
             start = np.where(c_done, c_zone, first)

@@ -23,7 +23,7 @@ import pandas as pd
 from scipy.optimize import brentq
 
 from . import clutch, pedal
-from .integrator import COL, COLUMNS, STALLED, SYNCHRONISED, integrate_driveoff
+from .integrator import COL, COLUMNS, STALLED, SYNCHRONISED, clamp_forces, integrate_driveoff
 from .model import DriveOffModel, build_model
 from .parameters import VehicleSpec
 
@@ -37,6 +37,7 @@ SLIP_TIME_TOLERANCE = 0.01
 #: to 0.95 of the assumed one, so a residual of 1e-4 can leave the zone 2e-3
 #: from the fixed point (the paper's rule, erratum 14, fails the same way).
 FIXED_POINT_TOLERANCE = 1e-4
+MAX_ITERATIONS = 50
 
 
 def fixed_point_settled(residual, slip, gradient, tolerance=FIXED_POINT_TOLERANCE):
@@ -50,7 +51,6 @@ def fixed_point_settled(residual, slip, gradient, tolerance=FIXED_POINT_TOLERANC
     """
     scale = np.minimum(1.0, np.abs(gradient))
     return np.abs(residual) < tolerance * slip * np.where(np.isfinite(scale), scale, 1.0)
-MAX_ITERATIONS = 50
 
 
 class LaunchError(RuntimeError):
@@ -99,13 +99,9 @@ def simulate(model: DriveOffModel, profile: int, zone_duration: float, temperatu
     v = model.vehicle
     dt = model.step
     temps0 = v.thermal.initial_temperatures if temperatures is None else np.asarray(temperatures, dtype=float)
-    # Clamp force at each step's midpoint over the zone (second-order in time).
-    n_zone = int(np.ceil(zone_duration / dt))
-    tau = (np.arange(n_zone) + 0.5) * dt / zone_duration
-    travel = pedal.pressure_plate_travel(pedal.pedal_position(tau, profile), v.driver.modulation_end_travel)
-    zone_force = clutch.cushion_force(travel, v.clutch.cushion_travel, v.clutch.cushion_force)
-    end_force = float(clutch.cushion_force(v.driver.modulation_end_travel, v.clutch.cushion_travel,
-                                           v.clutch.cushion_force))
+    pedal.check_profile(profile)
+    zone_force, end_force = clamp_forces(profile, zone_duration, dt, v.driver.modulation_end_travel,
+                                         v.clutch.cushion_travel, v.clutch.cushion_force)
     max_steps = int(max_time / dt)
     history = np.empty((max_steps + 1, len(COLUMNS)))
     red = model.reduced

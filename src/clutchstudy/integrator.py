@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from . import clutch
+from . import clutch, pedal
 
 #: Columns of the history array the integrator fills, one row per step end.
 COLUMNS = (
@@ -35,6 +35,31 @@ COL = {name: i for i, name in enumerate(COLUMNS)}
 SYNCHRONISED, STALLED, TIMED_OUT = 0, 1, 2
 
 _friction_coefficient = njit(cache=True)(clutch.friction_coefficient)
+_cushion_force = njit(cache=True)(clutch.cushion_force)
+_position_in_zone = njit(cache=True)(pedal.position_in_zone)
+_pressure_plate_travel = njit(cache=True)(pedal.pressure_plate_travel)
+
+
+@njit(cache=True)
+def clamp_forces(profile, zone_duration, dt, modulation_end_travel, cushion_travel, cushion_force):
+    """Clamp force at each step's midpoint over the modulation zone, and after it, N.
+
+    Midpoints make the force second-order accurate in time.  The single
+    drive-off and the batch both build their forces here.
+
+    Returns
+    -------
+    zone_force : ndarray, shape (ceil(zone_duration / dt),)
+    end_force : float
+        At the end of the zone (``modulation_end_travel``), held after it.
+    """
+    n_zone = int(np.ceil(zone_duration / dt))
+    travel = np.empty(n_zone)
+    for k in range(n_zone):
+        tau = min(1.0, (k + 0.5) * dt / zone_duration)
+        travel[k] = _pressure_plate_travel(_position_in_zone(tau, profile), modulation_end_travel)
+    return (_cushion_force(travel, cushion_travel, cushion_force),
+            _cushion_force(modulation_end_travel, cushion_travel, cushion_force))
 
 
 @njit(cache=True)

@@ -212,8 +212,7 @@ class ModelStack:
         """Member ``i`` as a DriveOffModel."""
         return DriveOffModel(
             vehicle=self.vehicles[i], step=self.step,
-            reduced=ReducedDriveline(**{f.name: float(getattr(self.reduced, f.name)[i])
-                                        for f in dataclasses.fields(ReducedDriveline)}),
+            reduced=_reduced_from(lambda name: float(getattr(self.reduced, name)[i])),
             torque_per_unit_force=float(self.torque_per_unit_force[i]), friction_area=float(self.friction_area[i]),
             resistance=tuple(float(c) for c in self.resistance[i]),
             driveline_phi=self.driveline_phi[i], driveline_gamma=self.driveline_gamma[i],
@@ -224,11 +223,9 @@ class ModelStack:
     def take(self, indices) -> "ModelStack":
         """The members at ``indices`` (repeats allowed), as a new stack."""
         indices = np.asarray(indices, dtype=np.int64)
-        arrays = {f.name: getattr(self, f.name)[indices] for f in dataclasses.fields(self)
-                  if f.name not in ("vehicles", "step", "reduced")}
-        reduced = ReducedDriveline(**{f.name: getattr(self.reduced, f.name)[indices]
-                                      for f in dataclasses.fields(ReducedDriveline)})
-        return ModelStack(vehicles=[self.vehicles[i] for i in indices], step=self.step, reduced=reduced, **arrays)
+        arrays = {name: getattr(self, name)[indices] for name in _STACKED_ARRAYS}
+        return ModelStack(vehicles=[self.vehicles[i] for i in indices], step=self.step,
+                          reduced=_reduced_from(lambda name: getattr(self.reduced, name)[indices]), **arrays)
 
     @classmethod
     def of_models(cls, models):
@@ -237,11 +234,19 @@ class ModelStack:
         steps = {m.step for m in models}
         if len(steps) != 1:
             raise ValueError(f"models of one batch must share one step, got {sorted(steps)}")
+        arrays = {name: np.array([getattr(m, name) for m in models]) for name in _STACKED_ARRAYS}
         return cls(vehicles=[m.vehicle for m in models], step=steps.pop(),
-                   **{f.name: (ReducedDriveline(**{r.name: np.array([getattr(m.reduced, r.name) for m in models])
-                                                   for r in dataclasses.fields(ReducedDriveline)})
-                               if f.name == "reduced" else np.array([getattr(m, f.name) for m in models]))
-                      for f in dataclasses.fields(cls) if f.name not in ("vehicles", "step")})
+                   reduced=_reduced_from(lambda name: np.array([getattr(m.reduced, name) for m in models])),
+                   **arrays)
+
+
+#: The ModelStack fields that are plain arrays with a first axis of members.
+_STACKED_ARRAYS = tuple(f.name for f in dataclasses.fields(ModelStack) if f.name not in ("vehicles", "step", "reduced"))
+
+
+def _reduced_from(value_of):
+    """A ReducedDriveline whose every field is ``value_of(field name)``."""
+    return ReducedDriveline(**{f.name: value_of(f.name) for f in dataclasses.fields(ReducedDriveline)})
 
 
 def _per_member(value, n, core=0):

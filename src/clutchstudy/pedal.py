@@ -37,15 +37,20 @@ def pedal_position(tau, profile):
         Time over the modulation zone's duration; clipped to [0, 1].
     profile : {1, 2, 3}
     """
+    check_profile(profile)
+    return position_in_zone(np.clip(tau, 0.0, 1.0), profile)
+
+
+def check_profile(profile):
+    """Raise ValueError unless ``profile`` is one of :data:`PROFILES`."""
     if profile not in PROFILES:
         raise ValueError(f"unknown pedal profile {profile!r}: use 1, 2 or 3")
-    return position_in_zone(np.clip(tau, 0.0, 1.0), profile)
 
 
 def position_in_zone(tau, profile):
     """:func:`pedal_position` for τ already in [0, 1] and a valid profile.
 
-    Plain arithmetic only, so the batch's compiled loop uses it as it is.
+    Plain arithmetic only, so the compiled drive-off uses it as it is.
     """
     if profile == 1:
         return tau
