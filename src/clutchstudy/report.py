@@ -906,6 +906,42 @@ def figure_data_note(fig: Figure, name: str) -> str:
             "the columns are named by the axes and carry their units)\n:::")
 
 
+#: Significant digits at which the book records a float it glues.  numpy picks
+#: its float64 ``exp``/``log``/``power`` kernels by CPU at run time (AVX-512
+#: machines use SIMD kernels that are not correctly rounded), so the same code
+#: gives results one or a few ulp apart on different machines, amplified to
+#: ~1e-13 by the life curve's interpolation and the sensitivity differences.
+#: Twelve digits keep every digit the pages print (none shows more than eight)
+#: and stay four orders of magnitude above that noise, so a re-executed
+#: notebook records the same text on every machine while a change in any
+#: digit a reader sees still changes the record.
+RECORD_DIGITS = 12
+
+
+def recorded(value):
+    """``value`` as the book records it: floats rounded to :data:`RECORD_DIGITS` significant digits.
+
+    numpy floating scalars become Python floats; lists, tuples and dicts are
+    rounded member by member; anything else (strings, integers, Markdown,
+    figures) is returned unchanged.
+    """
+    if isinstance(value, (float, np.floating)):
+        value = float(value)
+        return float(f"{value:.{RECORD_DIGITS}g}") if np.isfinite(value) else value
+    if isinstance(value, (list, tuple)):
+        return type(value)(recorded(item) for item in value)
+    if isinstance(value, dict):
+        return {key: recorded(item) for key, item in value.items()}
+    return value
+
+
+def glue(name: str, value, display: bool = True) -> None:
+    """``myst_nb.glue`` of :func:`recorded` ``value``: what every page uses to put a number in its text."""
+    from myst_nb import glue as myst_glue
+
+    myst_glue(name, recorded(value), display=display)
+
+
 def glue_figure(key: str, fig: Figure, name: str) -> None:
     """Glue a figure under ``key`` and the download of its data (:func:`figure_data_note`) under ``key-data``.
 
@@ -913,7 +949,6 @@ def glue_figure(key: str, fig: Figure, name: str) -> None:
     the download under it with ``{glue:md} key-data`` (``:format: myst``).
     """
     from IPython.display import Markdown
-    from myst_nb import glue
 
     glue(key, fig, display=False)
     glue(f"{key}-data", Markdown(figure_data_note(fig, name)), display=False)
