@@ -1,11 +1,45 @@
-"""Shared fixtures: one HTML build of the book, reused by the book and browser tests."""
+"""Shared fixtures: one HTML build of the book, reused by the book and browser tests.
+
+The run also stands in for a machine whose numpy takes other SIMD paths
+(:func:`pytest_configure`): nbval's kernels, and every other process the tests
+start, run with numpy's dispatched CPU features turned off, and the kernels
+with the package's calls of numpy's transcendental functions moved by a few ulp
+(``tests/ulp_shift``).  The committed notebooks were executed without either,
+so nbval passing means the published records do not depend on them.
+"""
 import os
 import shutil
+from pathlib import Path
 
 import pytest
 
 from clutchstudy.book import BOOK_SOURCES, REPO_ROOT, build_book, build_html
 from clutchstudy.bookext import REPOSITORY_ENV
+
+
+#: The folder whose ``sitecustomize`` moves the kernels' numpy results by a few ulp.
+ULP_SHIFT = Path(__file__).parent / "ulp_shift"
+
+
+def dispatched_cpu_features() -> list[str]:
+    """The CPU features numpy chooses kernels by at run time (its build's dispatch list)."""
+    try:
+        from numpy._core._multiarray_umath import __cpu_dispatch__
+    except ImportError:  # numpy 1.x
+        from numpy.core._multiarray_umath import __cpu_dispatch__
+    return list(__cpu_dispatch__)
+
+
+def pytest_configure(config):
+    """Processes the tests start take numpy's baseline kernels, and kernels the few-ulp shift.
+
+    This process keeps the numpy it has imported; environment variables reach
+    only what it starts.  On a machine with AVX-512 this turns off the
+    kernels whose last bits differ from other machines'; everywhere it
+    switches from the machine's own path to numpy's baseline one.
+    """
+    os.environ["NPY_DISABLE_CPU_FEATURES"] = " ".join(dispatched_cpu_features())
+    os.environ["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ULP_SHIFT), os.environ.get("PYTHONPATH")]))
 
 
 @pytest.fixture(scope="session")

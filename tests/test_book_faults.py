@@ -45,10 +45,10 @@ def notebook(folder, name, code):
     return path
 
 
-def start_build(tmp_path, template, count=3):
+def start_build(tmp_path, template, count=3, env=None):
     return subprocess.Popen([sys.executable, "-c", BUILD, str(template), str(REFERENCE), str(tmp_path / "site"),
                              str(count)], cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            start_new_session=True)
+                            start_new_session=True, env=env)
 
 
 def processes():
@@ -104,10 +104,30 @@ def previous_output(tmp_path):
     return site
 
 
-def running_build(tmp_path):
-    """A build whose kernels are running their (sleeping) notebooks; returns it and its processes."""
+#: Makes every kernel hang in its start-up (a kernel on a loaded machine, slowed without end):
+#: imported by Python at start-up from PYTHONPATH, it sleeps only in processes that jupyter_client
+#: started as kernels.
+STALLING_STARTUP = """
+import os, time
+if "JPY_PARENT_PID" in os.environ:
+    time.sleep(600)
+"""
+
+
+def running_build(tmp_path, kernel_state="running"):
+    """A build whose kernels run their (sleeping) notebooks, or are still starting up.
+
+    Returns the build and its processes.
+    """
     template = notebook(tmp_path, "slow.ipynb", "import time\ntime.sleep(600)")
-    build = start_build(tmp_path, template)
+    env = None
+    if kernel_state == "starting":
+        startup = tmp_path / "startup"
+        startup.mkdir()
+        (startup / "sitecustomize.py").write_text(STALLING_STARTUP)
+        env = {**os.environ, "PYTHONPATH": os.pathsep.join(filter(None, [str(startup),
+                                                                          os.environ.get("PYTHONPATH")]))}
+    build = start_build(tmp_path, template, env=env)
     wait_for(lambda: kernels_of(descendants(build.pid)), "no kernel started")
     return build, descendants(build.pid)
 
@@ -116,9 +136,12 @@ def leftovers(tmp_path):
     return sorted(p.name for p in tmp_path.iterdir() if p.name.startswith(".site"))
 
 
+@pytest.mark.parametrize("kernel_state", ["running", "starting"])
 @pytest.mark.parametrize("target", ["the build process", "its process group (Ctrl-C)"])
-def test_interrupt_stops_at_once_with_one_line(tmp_path, previous_output, target):
-    build, started = running_build(tmp_path)
+def test_interrupt_stops_at_once_with_one_line(tmp_path, previous_output, target, kernel_state):
+    # A kernel still starting up when its worker is killed never notices (ipykernel watches only
+    # a parent alive at its start), and it holds the build's output pipes: the build kills it.
+    build, started = running_build(tmp_path, kernel_state)
     if target == "the build process":
         os.kill(build.pid, signal.SIGINT)
     else:

@@ -169,25 +169,65 @@ def strip_volatile_metadata(nb) -> None:
                 cell.metadata["tags"] = [*tags, "remove-cell"]
 
 
+def _children(parents: set[int]) -> set[int]:
+    """The processes whose parent is one of ``parents`` (from ``/proc``; none where it is missing)."""
+    children = set()
+    with contextlib.suppress(FileNotFoundError):
+        for entry in os.listdir("/proc"):
+            if not entry.isdigit():
+                continue
+            try:
+                with open(f"/proc/{entry}/stat", encoding="ascii", errors="replace") as stat:
+                    parent = int(stat.read().rpartition(")")[2].split()[1])
+            except (OSError, ValueError, IndexError):
+                continue  # the process ended while the table was read
+            if parent in parents:
+                children.add(int(entry))
+    return children
+
+
+def _kill_tree(roots: set[int]) -> None:
+    """Kill ``roots`` and every process they started, directly or not.
+
+    Each generation is stopped (SIGSTOP) before its children are looked up,
+    so that none of them can start another process in between; then all are
+    killed.  A notebook's kernel must be killed here rather than left to
+    ipykernel's watch on its parent: a kernel whose parent dies while it is
+    still starting up never starts watching, and would live on.
+    """
+    frozen, generation = set(), set(roots)
+    while generation:
+        for pid in generation:
+            with contextlib.suppress(OSError):
+                os.kill(pid, signal.SIGSTOP)
+        frozen |= generation
+        generation = _children(generation) - frozen
+    for pid in frozen:
+        with contextlib.suppress(OSError):
+            os.kill(pid, signal.SIGKILL)
+
+
 def _start_worker(parent_pid: int) -> None:
     """Set up a worker process: quiet, deaf to Ctrl-C, and dying with the build.
 
     Ctrl-C reaches the whole terminal process group; the build itself stops
     the workers, so they ignore it rather than print their own tracebacks.
-    Their standard error, and so their kernels' (whose start-up warnings
-    would repeat once per notebook), goes to the null device: a failure is
-    reported through the returned reason.  A thread ends the worker once the
-    build that started it is gone (even killed with SIGKILL); its kernel
-    follows, as jupyter_client starts kernels to watch their parent.
+    Their standard output and error, and so their kernels' (whose start-up
+    warnings would repeat once per notebook), go to the null device: a
+    failure is reported through the returned reason, and no kernel holds the
+    caller's terminal or pipes.  A thread ends the worker and its kernels
+    once the build that started it is gone (even killed with SIGKILL).
     """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     null = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(null, 1)
     os.dup2(null, 2)
     os.close(null)
 
     def exit_with_parent():
         while os.getppid() == parent_pid:
             time.sleep(PARENT_POLL)
+        _kill_tree(_children({os.getpid()}))
         os._exit(1)
 
     threading.Thread(target=exit_with_parent, daemon=True).start()
@@ -324,16 +364,14 @@ def _provenance_file(folder: Path, vehicle_file, pages: dict, jobs: int, started
 
 
 def _stop(pool) -> None:
-    """Stop a pool at once: queued notebooks are dropped and running workers killed.
+    """Stop a pool at once: queued notebooks are dropped, running workers and their kernels killed.
 
     ``shutdown`` alone would wait for every running notebook; the executor has
     no public handle on its processes, hence ``_processes``.
     """
     workers = list(getattr(pool, "_processes", {}).values())
     pool.shutdown(wait=False, cancel_futures=True)
-    for worker in workers:
-        with contextlib.suppress(OSError):
-            worker.kill()
+    _kill_tree({worker.pid for worker in workers if worker.pid is not None})
     for worker in workers:
         worker.join(timeout=5)
 
