@@ -14,10 +14,12 @@ STAMP  := $(VENV)/.installed
 
 venv: $(STAMP)
 
-# pip runs again only when pyproject.toml is newer than the stamp.
-$(STAMP): pyproject.toml
+# pip runs again only when pyproject.toml or constraints.txt is newer than the stamp.
+# constraints.txt pins every package to the version the committed notebooks were
+# executed with: another pandas or matplotlib can change a table's text.
+$(STAMP): pyproject.toml constraints.txt
 	test -x $(VENV)/bin/python || $(PYTHON) -m venv $(VENV)
-	$(VENV)/bin/python -m pip install -e '.[test]'
+	$(VENV)/bin/python -m pip install -c constraints.txt -e '.[test]'
 	touch $(STAMP)
 
 test: venv

@@ -42,6 +42,17 @@ def pytest_configure(config):
     os.environ["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ULP_SHIFT), os.environ.get("PYTHONPATH")]))
 
 
+#: Fixtures that build the book: a test using one is a ``book`` test.
+BOOK_FIXTURES = {"book_html", "user_vehicle_book", "built_book"}
+
+
+def pytest_collection_modifyitems(items):
+    """Mark ``book`` every test that needs a built book and nbval's cells, so that ``-m "not book"`` is the fast loop."""
+    for item in items:
+        if BOOK_FIXTURES & set(getattr(item, "fixturenames", ())) or item.path.suffix == ".ipynb":
+            item.add_marker(pytest.mark.book)
+
+
 @pytest.fixture(scope="session")
 def book_html(tmp_path_factory):
     """The book built from the committed notebooks (nothing executed), in a temporary folder.
@@ -77,11 +88,29 @@ USER_REPOSITORY = "https://github.com/example-owner/clutchstudy"
 REPOSITORY_VARIABLES = (REPOSITORY_ENV, "GITHUB_SERVER_URL", "GITHUB_REPOSITORY")
 
 
+#: What an earlier build of the "any truck" book left in its output folder (see ``user_vehicle_book``).
+EARLIER_OUTPUT = "earlier-build.txt"
+
+
 @pytest.fixture(scope="session")
-def user_vehicle_book(tmp_path_factory):
-    """The whole book built for :data:`USER_VEHICLE`; returns (vehicle file, ``_build/html``)."""
+def committed_notebooks():
+    """The bytes of every committed notebook, read before any test builds a book."""
+    from clutchstudy.book import NOTEBOOKS
+
+    return {nb.output: (REPO_ROOT / nb.output).read_bytes() for nb in NOTEBOOKS}
+
+
+@pytest.fixture(scope="session")
+def user_vehicle_book(tmp_path_factory, committed_notebooks):
+    """The whole book built for :data:`USER_VEHICLE`; returns (vehicle file, ``_build/html``).
+
+    Built once per run, into the output folder of an earlier build (marked,
+    holding :data:`EARLIER_OUTPUT`), so that the same build shows that a
+    complete build replaces what was there.
+    """
     import yaml
 
+    from clutchstudy.book import MARKER
     from clutchstudy.vehicle import REFERENCE_LIFE_CURVE
 
     document = yaml.safe_load((REPO_ROOT / "data/vehicles/reference-truck.yaml").read_text(encoding="utf-8"))
@@ -95,10 +124,14 @@ def user_vehicle_book(tmp_path_factory):
     folder = tmp_path_factory.mktemp("elsewhere")
     vehicle = folder / "test-tractor.yaml"
     vehicle.write_text(yaml.safe_dump(document, sort_keys=False), encoding="utf-8")
+    earlier = folder / "book"
+    earlier.mkdir()
+    (earlier / MARKER).write_text("written by clutchstudy book\n")
+    (earlier / EARLIER_OUTPUT).write_text("an earlier build")
     saved = os.environ.get(REPOSITORY_ENV)
     os.environ[REPOSITORY_ENV] = USER_REPOSITORY
     try:
-        html = build_book(vehicle, out_dir=folder / "book", jobs=2)
+        html = build_book(vehicle, out_dir=earlier, jobs=2)
     finally:
         os.environ.pop(REPOSITORY_ENV)
         if saved is not None:

@@ -14,6 +14,8 @@ import pytest
 from clutchstudy.vehicle import load_vehicle
 
 from clutchstudy import book, paperdata
+
+from conftest import EARLIER_OUTPUT
 from clutchstudy.book import (NOTEBOOKS, REFERENCE_VEHICLE, REPO_ROOT, BookBuildError,
                               Notebook, build_book, execute_notebooks, resolve_repo_path,
                               strip_volatile_metadata)
@@ -167,6 +169,7 @@ def failing_template(folder):
     return path
 
 
+@pytest.mark.book
 def test_failing_notebook_gives_one_clear_message(tmp_path):
     job = Notebook(str(failing_template(tmp_path)), "book/failing.ipynb", {})
     with pytest.raises(BookBuildError) as error:
@@ -177,6 +180,7 @@ def test_failing_notebook_gives_one_clear_message(tmp_path):
     assert "Traceback" not in message and "\n" not in message
 
 
+@pytest.mark.book
 def test_kernel_runs_the_current_interpreter(tmp_path):
     template = tmp_path / "which.ipynb"
     nbformat.write(nbformat.v4.new_notebook(cells=[
@@ -211,13 +215,12 @@ def other_vehicle(tmp_path):
     return vehicle
 
 
-def test_vehicle_build_replaces_output_only_on_success(tmp_path, other_vehicle, monkeypatch):
+@pytest.mark.book
+def test_failed_vehicle_build_leaves_the_earlier_output(tmp_path, other_vehicle, monkeypatch):
     out = tmp_path / "site"
     out.mkdir()
     (out / book.MARKER).write_text("an earlier build")
     (out / "previous.txt").write_text("previous build")
-    committed = {nb.output: (REPO_ROOT / nb.output).read_bytes() for nb in NOTEBOOKS}
-
     failing = Notebook(str(failing_template(tmp_path)), "book/example.ipynb", {})
     monkeypatch.setattr(book, "NOTEBOOKS", (failing,))
     with pytest.raises(BookBuildError, match="other-truck.yaml.*ValueError"):
@@ -225,11 +228,13 @@ def test_vehicle_build_replaces_output_only_on_success(tmp_path, other_vehicle, 
     assert (out / "previous.txt").read_text() == "previous build"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["data", "failing.ipynb", "site"]
 
-    monkeypatch.undo()
-    html = build_book(other_vehicle, out_dir=out, jobs=1)
+
+def test_complete_vehicle_build_replaces_the_earlier_output(user_vehicle_book, committed_notebooks):
+    vehicle, html = user_vehicle_book
+    out = html.parents[1]
     assert html == out / "_build" / "html"
-    assert not (out / "previous.txt").exists()
-    assert "other-truck.yaml" in (html / "book/example.html").read_text()
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["data", "failing.ipynb", "site"]
-    for output, content in committed.items():
+    assert not (out / EARLIER_OUTPUT).exists()
+    assert vehicle.name in (html / "book/example.html").read_text()
+    assert sorted(p.name for p in out.parent.iterdir()) == ["book", vehicle.name]  # no staging, lock or copy left
+    for output, content in committed_notebooks.items():
         assert (REPO_ROOT / output).read_bytes() == content, "book/ must not change"

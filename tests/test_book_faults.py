@@ -19,6 +19,8 @@ import pytest
 
 from clutchstudy.book import MARKER
 
+pytestmark = pytest.mark.book  # real builds with kernels
+
 REPO = Path(__file__).resolve().parents[1]
 REFERENCE = REPO / "data" / "vehicles" / "reference-truck.yaml"
 

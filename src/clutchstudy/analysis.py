@@ -72,6 +72,12 @@ TORNADO_PARAMETERS = {
     "thermal conductances (all)": _scaled_conductances,
 }
 
+#: Significant digits at which two inputs' swings are the same and share a rank.
+#: Inputs that scale the same clutch capacity (friction coefficient, cushion
+#: force, end travel on a linear cushion) swing alike up to float noise, which
+#: must not decide their ranks or order.
+SWING_DIGITS = 6
+
 #: Drive-offs of the tornado's duty cycle: 20, not the paper's 100, so that the
 #: 25 cycles of a 12-input tornado run in a few seconds (see :func:`tornado`).
 TORNADO_DRIVE_OFFS = 20
@@ -99,7 +105,9 @@ def tornado(vehicle: VehicleSpec, parameters=None, delta: float = 0.10, profile:
     Returns
     -------
     pandas.DataFrame
-        Indexed by input label, sorted by the life swing (largest first):
+        Indexed by input label, sorted by the life swing (largest first; equal
+        swings, to :data:`SWING_DIGITS` significant digits, share a rank and keep
+        the order of the inputs):
         ``energy_low``, ``energy_high`` (J/cm²), ``life_low_h``,
         ``life_high_h``, the changes from the base in percent
         (``energy_low_pct`` ...), the swings ``energy_swing_pct`` and
@@ -129,12 +137,13 @@ def tornado(vehicle: VehicleSpec, parameters=None, delta: float = 0.10, profile:
         table[f"{name}_low_pct"] = 100.0 * (low - base) / base
         table[f"{name}_high_pct"] = 100.0 * (high - base) / base
         table[f"{name}_swing_pct"] = 100.0 * (high - low).abs() / base
-        table[f"{name}_rank"] = table[f"{name}_swing_pct"].rank(ascending=False, method="min").astype("Int64")
+        swing = table[f"{name}_swing_pct"].map(lambda value: float(f"{value:.{SWING_DIGITS}g}"))
+        table[f"{name}_rank"] = swing.rank(ascending=False, method="min").astype("Int64")
     extrapolated = s["life_extrapolated"].to_numpy()
     errors = s["error"].to_numpy()
     table["extrapolated"] = extrapolated[lo] | extrapolated[hi]
     table["error"] = ["; ".join(e for e in pair if e) for pair in zip(errors[lo], errors[hi])]
-    table = table.sort_values("life_swing_pct", ascending=False)
+    table = table.sort_values("life_rank", kind="stable")  # ties keep the order of the inputs
     table.attrs.update({"base_energy_J_per_cm2": float(base_energy), "base_life_h": float(base_life),
                         "base_extrapolated": bool(extrapolated[0]), "delta": delta, "profile": profile,
                         "drive_offs": drive_offs, "interval_s": interval})

@@ -907,15 +907,17 @@ def figure_data_note(fig: Figure, name: str) -> str:
 
 
 #: Significant digits at which the book records a float it glues.  numpy picks
-#: its float64 ``exp``/``log``/``power`` kernels by CPU at run time (AVX-512
-#: machines use SIMD kernels that are not correctly rounded), so the same code
-#: gives results one or a few ulp apart on different machines, amplified to
-#: ~1e-13 by the life curve's interpolation and the sensitivity differences.
-#: Twelve digits keep every digit the pages print (none shows more than eight)
-#: and stay four orders of magnitude above that noise, so a re-executed
-#: notebook records the same text on every machine while a change in any
-#: digit a reader sees still changes the record.
-RECORD_DIGITS = 12
+#: its float64 ``exp``/``log``/``arctan``... kernels by CPU at run time (the
+#: AVX-512 ones are not correctly rounded), so the same code gives results a few
+#: ulp apart on different machines, and the model amplifies that: with those
+#: functions moved by 2 ulp, a life moves by up to 5e-14 of its value (the
+#: life curve's log-log interpolation) and a sensitivity swing by up to 6e-12
+#: (a difference of nearly equal drive-offs).  No page prints more than six
+#: significant digits; eight keep two guard digits and stay more than a
+#: thousand times above that noise, so a re-executed notebook records the same
+#: text on every machine, while a change in any digit a reader sees still
+#: changes the record.
+RECORD_DIGITS = 8
 
 
 def recorded(value):
