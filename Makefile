@@ -27,7 +27,7 @@ test: venv
 		echo "chromium is missing: installing it for the test suite"; \
 		apt-get update && apt-get install -y --no-install-recommends chromium; \
 	fi
-	$(VENV)/bin/python -m pytest tests book/*.ipynb -p no:cacheprovider \
+	$(VENV)/bin/python -m pytest tests book/*.ipynb -p no:cacheprovider -n 2 --dist loadgroup \
 		--nbval --nbval-current-env --nbval-sanitize-with book/nbval-sanitize.cfg
 
 book: venv

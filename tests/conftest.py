@@ -39,7 +39,9 @@ def pytest_configure(config):
     switches from the machine's own path to numpy's baseline one.
     """
     os.environ["NPY_DISABLE_CPU_FEATURES"] = " ".join(dispatched_cpu_features())
-    os.environ["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ULP_SHIFT), os.environ.get("PYTHONPATH")]))
+    paths = os.environ.get("PYTHONPATH", "").split(os.pathsep)
+    if str(ULP_SHIFT) not in paths:  # xdist's workers inherit the controller's setting
+        os.environ["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ULP_SHIFT), *paths]))
 
 
 #: Fixtures that build the book: a test using one is a ``book`` test.
@@ -47,10 +49,18 @@ BOOK_FIXTURES = {"book_html", "user_vehicle_book", "built_book"}
 
 
 def pytest_collection_modifyitems(items):
-    """Mark ``book`` every test that needs a built book and nbval's cells, so that ``-m "not book"`` is the fast loop."""
+    """Mark ``book`` every test that needs a built book and nbval's cells, so that ``-m "not book"`` is the fast loop.
+
+    Also groups the tests for ``pytest -n 2 --dist loadgroup`` (``make test``):
+    every test of a built book in one group, so that each book is built once,
+    and the rest by file, so that a notebook's cells run in order in one
+    kernel and a module's fixtures are made once.
+    """
     for item in items:
-        if BOOK_FIXTURES & set(getattr(item, "fixturenames", ())) or item.path.suffix == ".ipynb":
+        uses_a_book = bool(BOOK_FIXTURES & set(getattr(item, "fixturenames", ())))
+        if uses_a_book or item.path.suffix == ".ipynb":
             item.add_marker(pytest.mark.book)
+        item.add_marker(pytest.mark.xdist_group("built books" if uses_a_book else item.path.name))
 
 
 @pytest.fixture(scope="session")
