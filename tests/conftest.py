@@ -44,23 +44,32 @@ def pytest_configure(config):
         os.environ["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ULP_SHIFT), *paths]))
 
 
-#: Fixtures that build the book: a test using one is a ``book`` test.
-BOOK_FIXTURES = {"book_html", "user_vehicle_book", "built_book"}
+def built_book_group(item) -> str | None:
+    """Which built book a test needs ("reference book", "other vehicle's book"), or None."""
+    names = set(getattr(item, "fixturenames", ()))
+    if "built_book" in names:
+        return "reference book" if item.callspec.params["built_book"] == "reference" else "other vehicle's book"
+    if "user_vehicle_book" in names:
+        return "other vehicle's book"
+    if "book_html" in names:
+        return "reference book"
+    return None
 
 
 def pytest_collection_modifyitems(items):
     """Mark ``book`` every test that needs a built book and nbval's cells, so that ``-m "not book"`` is the fast loop.
 
     Also groups the tests for ``pytest -n 2 --dist loadgroup`` (``make test``):
-    every test of a built book in one group, so that each book is built once,
-    and the rest by file, so that a notebook's cells run in order in one
-    kernel and a module's fixtures are made once.
+    the tests of each built book in one group, so that each book is built
+    once (and the two books on different workers), and the rest by file, so
+    that a notebook's cells run in order in one kernel and a module's
+    fixtures are made once.
     """
     for item in items:
-        uses_a_book = bool(BOOK_FIXTURES & set(getattr(item, "fixturenames", ())))
-        if uses_a_book or item.path.suffix == ".ipynb":
+        book = built_book_group(item)
+        if book is not None or item.path.suffix == ".ipynb":
             item.add_marker(pytest.mark.book)
-        item.add_marker(pytest.mark.xdist_group("built books" if uses_a_book else item.path.name))
+        item.add_marker(pytest.mark.xdist_group(book or item.path.name))
 
 
 @pytest.fixture(scope="session")
