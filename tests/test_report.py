@@ -156,6 +156,23 @@ def test_derived_numbers_match_notes_and_rigid_limit(vehicle):
     assert numbers["rigid-driveline inertia at the input shaft"] == pytest.approx(j_eq, rel=1e-12)
 
 
+def test_shaft_numbers_of_table_and_schematics_are_the_models_for_two_driven_axles(vehicle):
+    from dataclasses import replace
+
+    from clutchstudy import schematics
+    from clutchstudy.model import driveline_elements
+
+    assert vehicle.driveline.driven_axles == 2  # a 6x4: each axle's pair of drive shafts counts
+    reduced = build_model(vehicle).reduced
+    k_d, c_d = (reduced.drive_stiffness * reduced.total_ratio**2, reduced.drive_damping * reduced.total_ratio**2)
+    table = report.derived_numbers(vehicle).set_index("symbol")["value"]
+    drawn = schematics.derived_values(vehicle)
+    assert table["K_D"] == pytest.approx(k_d, rel=1e-12) and drawn["K_D"] == pytest.approx(k_d, rel=1e-12)
+    assert drawn["C_D"] == pytest.approx(c_d, rel=1e-12)
+    one_axle = replace(vehicle, driveline=replace(vehicle.driveline, driven_axles=1))
+    assert driveline_elements(one_axle).drive_stiffness == pytest.approx(k_d / 2, rel=1e-12)
+
+
 def test_reduced_model_reaches_the_rigid_limit(vehicle):
     j_eq = build_model(vehicle).reduced.rigid_inertia
     # A hundredfold stiffening is rigid to 1e-8 already; far stiffer, the matrix exponential's rounding

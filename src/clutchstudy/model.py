@@ -54,19 +54,43 @@ def tyre_dynamic_radius(vehicle: VehicleSpec) -> float:
     return resistance.dynamic_radius(width, aspect, rim, vehicle.body.tyre_radius_factor)
 
 
+@dataclass(frozen=True)
+class DrivelineElements:
+    """The driveline's shafts and vehicle inertia as they are, before reduction to the input shaft."""
+
+    propeller_stiffness: float  #: K_P, N m/rad (Eq. 5)
+    drive_stiffness: float  #: K_D, every driven axle's pair of drive shafts in parallel, N m/rad (Eqs. 8, 9)
+    drive_damping: float  #: C_D, the same shafts' damping, N m s/rad
+    vehicle_inertia: float  #: I_V at the wheels, kg m² (Eq. 12)
+
+
+def driveline_elements(vehicle: VehicleSpec) -> DrivelineElements:
+    """K_P, K_D, C_D and I_V of a vehicle (Eqs. 5, 8, 9, 12): what :func:`reduce_driveline` reduces."""
+    d = vehicle.driveline
+    prop = d.propeller_shaft
+    shafts = (d.drive_shaft_left, d.drive_shaft_right)
+    # Each driven axle has its own pair of drive shafts; all pairs act in parallel.
+    drive_stiffness = d.driven_axles * driveline.parallel_stiffness(
+        *(driveline.shaft_stiffness(s.outer_diameter, s.inner_diameter, s.length, s.shear_modulus) for s in shafts))
+    return DrivelineElements(
+        propeller_stiffness=driveline.shaft_stiffness(prop.outer_diameter, prop.inner_diameter, prop.length,
+                                                      prop.shear_modulus),
+        drive_stiffness=drive_stiffness,
+        drive_damping=d.driven_axles * driveline.parallel_stiffness(*(s.damping for s in shafts)),
+        vehicle_inertia=driveline.vehicle_inertia(vehicle.body.mass, tyre_dynamic_radius(vehicle), d.wheel_inertia,
+                                                  d.driven_wheels),
+    )
+
+
 def reduce_driveline(vehicle: VehicleSpec) -> ReducedDriveline:
     """Reduce inertias, stiffnesses and damping to the input shaft (Eqs. 5-12)."""
     d = vehicle.driveline
     i_t, i_tf = d.gear_ratio, d.gear_ratio * d.final_drive_ratio
     r_dyn = tyre_dynamic_radius(vehicle)
+    elements = driveline_elements(vehicle)
+    k_p, k_d, c_d, i_v = (elements.propeller_stiffness, elements.drive_stiffness, elements.drive_damping,
+                          elements.vehicle_inertia)
     prop = d.propeller_shaft
-    k_p = driveline.shaft_stiffness(prop.outer_diameter, prop.inner_diameter, prop.length, prop.shear_modulus)
-    shafts = (d.drive_shaft_left, d.drive_shaft_right)
-    # Each driven axle has its own pair of drive shafts; all pairs act in parallel.
-    k_d = d.driven_axles * driveline.parallel_stiffness(
-        *(driveline.shaft_stiffness(s.outer_diameter, s.inner_diameter, s.length, s.shear_modulus) for s in shafts))
-    c_d = d.driven_axles * driveline.parallel_stiffness(*(s.damping for s in shafts))
-    i_v = driveline.vehicle_inertia(vehicle.body.mass, r_dyn, d.wheel_inertia, d.driven_wheels)
     return ReducedDriveline(
         input_inertia=d.input_inertia,
         final_drive_inertia=driveline.reduce_to_input_shaft(d.final_drive_inertia, i_t),

@@ -23,7 +23,7 @@ from matplotlib.figure import Figure
 
 from . import clutch, driveline, engine, life, paperdata, pedal, resistance
 from .limits import FACING_DEGRADATION_TEMPERATURE
-from .model import build_model
+from .model import build_model, driveline_elements
 from .parameters import VehicleSpec
 from .statespace import zero_order_hold
 
@@ -174,13 +174,8 @@ def derived_numbers(vehicle: VehicleSpec) -> pd.DataFrame:
         ``relation`` (the paper's equation, or the erratum it corrects).
     """
     m = build_model(vehicle)
-    red, c, d = m.reduced, vehicle.clutch, vehicle.driveline
-    prop = d.propeller_shaft
-    k_p = driveline.shaft_stiffness(prop.outer_diameter, prop.inner_diameter, prop.length, prop.shear_modulus)
-    shafts = (d.drive_shaft_left, d.drive_shaft_right)
-    k_d = driveline.parallel_stiffness(*(driveline.shaft_stiffness(s.outer_diameter, s.inner_diameter, s.length,
-                                                                   s.shear_modulus) for s in shafts))
-    i_v = driveline.vehicle_inertia(vehicle.body.mass, red.dynamic_radius, d.wheel_inertia, d.driven_wheels)
+    red, c = m.reduced, vehicle.clutch
+    elements = driveline_elements(vehicle)
     face = clutch.friction_area_per_face(c.outer_radius, c.inner_radius)
     rows = [
         ("friction area, one face", "A", face * 1e4, "cm²", "Eq. 35"),
@@ -194,9 +189,10 @@ def derived_numbers(vehicle: VehicleSpec) -> pd.DataFrame:
         ("wear allowance", "V_allow", life.wear_allowance(c.faces, vehicle.life.rivet_allowance, face) * 1e9,
          "mm³", "Section 4.2"),
         ("tyre dynamic radius", "r_dyn", red.dynamic_radius * 1e3, "mm", "Eq. 15"),
-        ("vehicle inertia at the wheels", "I_V", i_v, "kg m²", "Eq. 12"),
-        ("propeller-shaft stiffness", "K_P", k_p, "N m/rad", "Eq. 5, erratum 8"),
-        ("drive-shaft stiffness, both shafts", "K_D", k_d, "N m/rad", "Eqs. 8, 9"),
+        ("vehicle inertia at the wheels", "I_V", elements.vehicle_inertia, "kg m²", "Eq. 12"),
+        ("propeller-shaft stiffness", "K_P", elements.propeller_stiffness, "N m/rad", "Eq. 5, erratum 8"),
+        ("drive-shaft stiffness, every driven axle's pair", "K_D", elements.drive_stiffness, "N m/rad",
+         "Eqs. 8, 9"),
         ("input-side inertia", "I_T", red.input_inertia, "kg m²", "Fig. 3"),
         ("final-drive inertia, reduced", "I_D,R", red.final_drive_inertia, "kg m²", "I_D / i_t²"),
         ("vehicle inertia, reduced", "I_V,R", red.vehicle_inertia, "kg m²", "I_V / (i_t i_f)²"),

@@ -22,8 +22,8 @@ from .parameters import VehicleSpec
 #: Keys of ``derived`` (all SI) and what they are.
 DERIVED_KEYS = {
     "K_P": "propeller-shaft torsional stiffness, N m/rad (Eq. 5)",
-    "K_D": "both drive shafts in parallel, N m/rad (Eqs. 8, 9)",
-    "C_D": "both drive shafts' damping, N m s/rad",
+    "K_D": "every driven axle's pair of drive shafts in parallel, N m/rad (Eqs. 8, 9)",
+    "C_D": "every driven axle's pair of drive shafts' damping, N m s/rad",
     "I_V": "vehicle inertia at the wheel axis, kg m^2 (Eq. 12)",
     "r_dyn": "tyre dynamic radius, m (Eq. 15)",
     "R_mean": "mean friction radius, m (Eq. 3 corrected)",
@@ -64,17 +64,15 @@ def derived_values(vehicle: VehicleSpec) -> dict:
     dict
         Keys of :data:`DERIVED_KEYS`, SI values.
     """
-    from . import clutch, driveline, model
+    from . import clutch, model
 
-    d = vehicle.driveline
     red = model.reduce_driveline(vehicle)
-    shafts = (d.drive_shaft_left, d.drive_shaft_right)
-    prop = d.propeller_shaft
+    elements = model.driveline_elements(vehicle)
     return {
-        "K_P": driveline.shaft_stiffness(prop.outer_diameter, prop.inner_diameter, prop.length, prop.shear_modulus),
-        "K_D": red.drive_stiffness * red.total_ratio**2,
-        "C_D": driveline.parallel_stiffness(*(s.damping for s in shafts)),
-        "I_V": driveline.vehicle_inertia(vehicle.body.mass, red.dynamic_radius, d.wheel_inertia, d.driven_wheels),
+        "K_P": elements.propeller_stiffness,
+        "K_D": elements.drive_stiffness,
+        "C_D": elements.drive_damping,
+        "I_V": elements.vehicle_inertia,
         "r_dyn": red.dynamic_radius,
         "R_mean": clutch.mean_radius(vehicle.clutch.outer_radius, vehicle.clutch.inner_radius,
                                      vehicle.clutch.mean_radius_model),
