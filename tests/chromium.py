@@ -192,3 +192,32 @@ class Browser:
         """Everything ``page`` logged so far (also what it logged after loading)."""
         self._drain(page._session, page)
         return page.console
+
+
+def photograph(html_root: Path, pages, out: Path, widths=(1280, 390)) -> list[Path]:
+    """Full-page screenshots of ``pages`` (paths under ``html_root``) at each width, into ``out``."""
+    import tempfile
+
+    out.mkdir(parents=True, exist_ok=True)
+    shots = []
+    with tempfile.TemporaryDirectory() as profile, Browser(Path(profile)) as browser:
+        for page in pages:
+            for width in widths:
+                opened = browser.open((html_root / page).as_uri(), width)
+                shots.append(opened.screenshot(out / f"{page.replace('/', '_').removesuffix('.html')}-{width}.png",
+                                               full_page=True))
+                opened.close()
+    return shots
+
+
+if __name__ == "__main__":
+    import argparse
+
+    parser = argparse.ArgumentParser(description="Photograph pages of a built book for a human look, "
+                                                 "1280 px wide and as a 390 px phone.")
+    parser.add_argument("html", type=Path, help="the built book's HTML folder, e.g. _build/html")
+    parser.add_argument("out", type=Path, help="a folder for the PNG files")
+    parser.add_argument("pages", nargs="*", default=["book/intro.html"], help="pages, relative to HTML")
+    arguments = parser.parse_args()
+    for shot in photograph(arguments.html, arguments.pages, arguments.out):
+        print(shot)
