@@ -100,7 +100,7 @@ def test_bad_input_exits_2_and_leaves_the_output_alone(tmp_path, capsys):
     missing = tmp_path / "no such folder" / "sweep.csv"
     code = main(["sweep", "--vehicle", REFERENCE, "--vary", "vehicle.mass=30t:30t:1", "--profile", "1",
                  "--csv", str(missing)])
-    assert code == EXIT_INVALID and "cannot write" in capsys.readouterr().err
+    assert code == EXIT_INVALID and "does not exist" in capsys.readouterr().err
 
 
 def test_unsound_rows_exit_3_after_writing(tmp_path, capsys):

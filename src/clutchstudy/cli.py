@@ -7,19 +7,25 @@ status says why); 130 interrupted (Ctrl-C).  A sound launch that exceeds a
 physical limit (adhesion, shaft stress, jerk, engine speed) exits 0 with one
 warning line per limit on stderr.  Expected failures print one message on
 stderr, never a traceback.  Options are checked like vehicle-file values,
-and output paths before anything runs.
+and output paths before anything runs.  Standard output that cannot be
+written (a closed pipe, a full disk) is exit 2; SIGTERM is exit 143, its
+temporary files removed.
+
+Only the standard library is imported before :func:`main`'s ``try``, so that
+Ctrl-C while numpy and numba load is an interruption like any other.
 """
 from __future__ import annotations
 
 import argparse
 import json
 import math
+import os
+import signal
 import sys
+import threading
 from pathlib import Path
 
-import numpy as np
-
-EXIT_OK, EXIT_BUILD, EXIT_INVALID, EXIT_LAUNCH, EXIT_INTERRUPTED = 0, 1, 2, 3, 130
+EXIT_OK, EXIT_BUILD, EXIT_INVALID, EXIT_LAUNCH, EXIT_INTERRUPTED, EXIT_TERMINATED = 0, 1, 2, 3, 130, 143
 
 #: Largest duty cycle run from the command line: drive-offs, and seconds between them
 #: (an hour apart the clutch is cold; the history keeps one sample per second).
@@ -28,14 +34,20 @@ MAX_DRIVE_OFFS, MAX_INTERVAL_S = 1000, 3600.0
 MAX_REPEATS, MAX_JOBS = 1000, 64
 
 
-from .outputs import OutputError, check_output, write_atomically
+from .outputs import OutputError, check_distinct, check_output, write_atomically
 
 
 class UsageError(ValueError):
     """Command-line input that is not valid (exit 2)."""
 
 
+class Terminated(BaseException):
+    """SIGTERM, raised where the process is, so that temporary files are removed on the way out."""
+
+
 def _jsonable(value):
+    import numpy as np
+
     if isinstance(value, dict):
         return {k: _jsonable(v) for k, v in value.items()}
     if isinstance(value, (list, tuple)):
@@ -50,6 +62,8 @@ def _jsonable(value):
 
 
 def _emit(data: dict, as_json: bool, lines=None):
+    import numpy as np
+
     if as_json:
         print(json.dumps(_jsonable(data), indent=2))
     else:
@@ -173,9 +187,13 @@ def cmd_table1(args):
 
 
 def cmd_calibrate(args):
-    from .calibration import calibrate
-    if args.out:
-        check_output(args.out, "--out", [args.vehicle])
+    from .calibration import calibrate, curve_path, report_path
+    curve = args.out or curve_path(args.vehicle)
+    # The vehicle file is rewritten in place: it must be a writable regular file in a writable folder.
+    check_output(args.vehicle, "--vehicle")
+    check_output(curve, "--out", [args.vehicle])
+    check_output(report_path(args.vehicle), "the calibration report", [args.vehicle])
+    check_distinct({"--vehicle": args.vehicle, "--out": curve, "the calibration report": report_path(args.vehicle)})
     report = calibrate(args.vehicle, args.out)
     for name, target in report["targets"].items():
         print(f"{name:>46}: paper {target['paper']:.6g}, model {target['model']:.6g} "
@@ -194,10 +212,9 @@ def cmd_book(args):
 
 def cmd_new_vehicle(args):
     from .template import vehicle_template
-    path = Path(args.file)
-    if path.exists() and not path.is_dir() and not args.force:
+    path = check_output(args.file, "FILE")
+    if path.is_file() and not args.force:
         raise UsageError(f"{path} exists; choose another name or pass --force to overwrite it")
-    check_output(path, "FILE")
     try:
         write_atomically(path, lambda tmp: Path(tmp).write_text(vehicle_template(), encoding="utf-8"))
     except OSError as error:
@@ -221,23 +238,23 @@ def _sweep_progress(done, total):
 
 def cmd_sweep(args):
     from .driveoff import UnsoundResult
-    from .sweep import SweepError, parse_axis, parse_profiles, run_sweep, status_counts, write_csv_atomically
+    from .sweep import SweepError, check_grid, parse_axis, parse_profiles, run_sweep, status_counts
     try:
         axes = [parse_axis(text) for text in args.vary]
         profiles = parse_profiles(args.profile)
+        check_grid(axes, profiles)
     except SweepError as error:
         raise UsageError(str(error)) from None
     vehicle = _vehicle(args.vehicle)
+    if args.csv:
+        check_output(args.csv, "--csv", _inputs(args, vehicle))
     try:
         table = run_sweep(vehicle, axes, profiles, progress=_sweep_progress if sys.stderr.isatty() else None)
     except SweepError as error:
         raise UsageError(str(error)) from None
     counts = status_counts(table)
     if args.csv:
-        try:
-            write_csv_atomically(table, args.csv)
-        except OSError as error:
-            raise UsageError(f"--csv {args.csv}: cannot write it: {error}") from None
+        _write_csv(table, args.csv)
     if args.json:
         print(json.dumps(_jsonable({"vehicle": vehicle.name, "varied": [a.column for a in axes],
                                     "profiles": profiles, "status_counts": counts,
@@ -347,32 +364,89 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def main(argv=None) -> int:
+def _terminate(signum, frame):
+    raise Terminated()
+
+
+def _check_working_folder():
+    """Refuse to run in a working folder that was deleted (relative paths and some imports need it)."""
+    try:
+        os.getcwd()
+    except OSError as error:
+        raise UsageError(f"the working folder cannot be read ({error.strerror}): it was deleted or moved; "
+                         "change to an existing folder") from None
+
+
+def _flush_stdout():
+    """Flush standard output, so that a full disk or a closed pipe is reported here, not at exit."""
+    try:
+        sys.stdout.flush()
+    except (OSError, ValueError) as error:
+        _silence_stdout()
+        raise OutputError(f"cannot write the standard output: {getattr(error, 'strerror', None) or error}") \
+            from None
+
+
+def _silence_stdout():
+    """Point standard output at the null device: what is still buffered can then never fail at exit."""
+    try:
+        null = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(null, sys.stdout.fileno())
+        os.close(null)
+    except (OSError, ValueError, AttributeError):  # not a real file (captured in tests)
+        pass
+
+
+def _run(args) -> int:
+    """Run one parsed command; its exceptions become an exit code and one line on stderr."""
+    from .book import BookBuildError, BookOutputError
+    from .cycle import CycleError
     from .driveoff import LaunchError, UnsoundResult
     from .life import LifeCurveError, LifeCurveRangeError
     from .units import QuantityError
     from .vehicle import VehicleFileError
-    from .cycle import CycleError
 
-    from .book import BookBuildError, BookOutputError
-
-    args = build_parser().parse_args(argv)
     try:
         args.func(args)
-    except KeyboardInterrupt:
-        print(f"clutchstudy {args.command}: interrupted; outputs left as they were", file=sys.stderr)
-        return EXIT_INTERRUPTED
+        _flush_stdout()
     except (VehicleFileError, QuantityError, LifeCurveError, LifeCurveRangeError, CycleError, UsageError,
             OutputError, BookOutputError) as error:
-        print(f"clutchstudy {args.command}: invalid input: {error}", file=sys.stderr)
-        return EXIT_INVALID
+        return _fail(args, f"invalid input: {error}", EXIT_INVALID)
     except LaunchError as error:
-        print(f"clutchstudy {args.command}: the vehicle cannot launch: {error}", file=sys.stderr)
-        return EXIT_LAUNCH
+        return _fail(args, f"the vehicle cannot launch: {error}", EXIT_LAUNCH)
     except UnsoundResult as error:
-        print(f"clutchstudy {args.command}: not sound: {error}", file=sys.stderr)
-        return EXIT_LAUNCH
+        return _fail(args, f"not sound: {error}", EXIT_LAUNCH)
     except BookBuildError as error:
-        print(f"clutchstudy {args.command}: {error}", file=sys.stderr)
-        return EXIT_BUILD
+        return _fail(args, str(error), EXIT_BUILD)
     return EXIT_OK
+
+
+def _fail(args, message, code):
+    print(f"clutchstudy {args.command}: {message}", file=sys.stderr)
+    return code
+
+
+def main(argv=None) -> int:
+    """The command line: parse ``argv`` (default ``sys.argv[1:]``), run the command, return the exit code."""
+    for stream in (sys.stdout, sys.stderr):
+        if hasattr(stream, "reconfigure"):  # an encoding without '–' or 'ü' (PYTHONIOENCODING=ascii) escapes them
+            stream.reconfigure(errors="backslashreplace")
+    args = build_parser().parse_args(argv)
+    in_main_thread = threading.current_thread() is threading.main_thread()  # signal handlers live there only
+    previous = signal.signal(signal.SIGTERM, _terminate) if in_main_thread else None
+    try:
+        _check_working_folder()
+        return _run(args)
+    except UsageError as error:
+        return _fail(args, f"invalid input: {error}", EXIT_INVALID)
+    except BrokenPipeError:
+        _silence_stdout()
+        return _fail(args, "invalid input: cannot write the standard output: the reading end of the pipe "
+                     "was closed", EXIT_INVALID)
+    except KeyboardInterrupt:
+        return _fail(args, "interrupted; outputs left as they were", EXIT_INTERRUPTED)
+    except Terminated:
+        return _fail(args, "terminated (SIGTERM); outputs left as they were", EXIT_TERMINATED)
+    finally:
+        if in_main_thread:
+            signal.signal(signal.SIGTERM, previous)

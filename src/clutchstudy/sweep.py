@@ -10,21 +10,23 @@ from __future__ import annotations
 import dataclasses
 import difflib
 import itertools
-import os
+import math
 import re
-import tempfile
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
 from .batch import batch_driveoffs
-from .units import QuantityError, parse_quantity
-from .vehicle import SCHEMA, Field, attribute_path
+from .units import QuantityError
+from .vehicle import SCHEMA, Field, attribute_path, validate_value
 
 #: Members integrated per batch call: progress is reported between calls.
 BLOCK = 3000
+
+#: Most drive-offs (grid points x profiles) one sweep runs: about 10 s of computing on a 2-core
+#: machine and under 1 GB of memory (the vehicles of the grid, the batch's arrays and the table).
+MAX_MEMBERS = 100_000
 
 #: Columns of a sweep's table after the varied values (see :func:`run_sweep`).
 OUTPUT_COLUMNS = ("profile", "status", "sound", "slip_time_s", "specific_energy_J_per_cm2", "lock_speed_ratio",
@@ -92,28 +94,53 @@ def parse_axis(text: str) -> Axis:
     if len(parts) != 3:
         raise SweepError(f"--vary {key}: got {spec!r}, expected START:STOP:N with START and STOP "
                          f"{entry.expected()} and N a whole number of values")
-    start, stop = (_quantity(key, entry, part) for part in parts[:2])
-    try:
-        count = int(parts[2])
-    except ValueError:
-        count = 0
-    if count < 1 or (count == 1 and start != stop):
-        raise SweepError(f"--vary {key}: got N = {parts[2].strip()!r}, expected a whole number of values "
-                         f"of at least 2 (1 only when START equals STOP)")
-    values = np.linspace(start, stop, count)
-    for value, shown in ((start, parts[0]), (stop, parts[1])):
-        for check in entry.checks:
-            if not check.refs and not check.holds(value):
-                raise SweepError(f"--vary {key}: got {shown.strip()!r}, must be {check.describe()}; "
-                                 f"expected {entry.expected()}")
-    return Axis(key, values)
+    start, stop = (_quantity(key, part) for part in parts[:2])
+    count = _count(key, parts[2], start == stop)
+    return Axis(key, np.linspace(start, stop, count))
 
 
-def _quantity(key, entry, text):
+def _quantity(key, text):
+    """START or STOP, read and checked exactly as the vehicle file's value of ``key`` (the plausibility
+    envelope included); the values between them pass the same interval checks."""
     try:
-        return parse_quantity(text.strip(), entry.unit, key, entry.example)
+        return validate_value(key, text.strip(), key)
     except QuantityError as error:
         raise SweepError(f"--vary {error}") from None
+
+
+_COUNT = re.compile(r"\s*([0-9]{1,12})\s*")
+
+
+def _count(key, text, single):
+    """N of an axis: a whole number from 2 to :data:`MAX_MEMBERS` (1 when START equals STOP)."""
+    match = _COUNT.fullmatch(text)
+    count = int(match.group(1)) if match else 0
+    if not (1 if single else 2) <= count <= MAX_MEMBERS:
+        raise SweepError(f"--vary {key}: got N = {text.strip()[:40]!r}, expected a whole number of values from 2 "
+                         f"(1 only when START equals STOP) to {MAX_MEMBERS:,}")
+    return count
+
+
+def check_grid(axes, profiles) -> int:
+    """The number of drive-offs of a sweep (grid points x profiles), refused above :data:`MAX_MEMBERS`.
+
+    Each key may be varied once: a second axis of one key would give two
+    columns of the same name, the first not the value used.
+
+    Raises
+    ------
+    SweepError
+    """
+    keys = [axis.key for axis in axes]
+    for key in keys:
+        if keys.count(key) > 1:
+            raise SweepError(f"--vary {key}: given {keys.count(key)} times; vary each value once")
+    members = math.prod(axis.values.size for axis in axes) * len(profiles)
+    if members > MAX_MEMBERS:
+        shape = " x ".join(f"{axis.values.size:,}" for axis in axes)
+        raise SweepError(f"--vary: a grid of {shape} points with {len(profiles)} profile(s) is {members:,} "
+                         f"drive-offs; a sweep runs at most {MAX_MEMBERS:,} (split it into several sweeps)")
+    return members
 
 
 def parse_profiles(text: str) -> list:
@@ -203,7 +230,14 @@ def run_sweep(vehicle, axes, profiles, progress=None) -> pd.DataFrame:
         ``slip_time_s``, ``specific_energy_J_per_cm2``, ``lock_speed_ratio``
         (vehicle speed at the lasting lock over the speed the engine speed
         implies through the gears) and ``peak_traction_over_adhesion``.
+
+    Raises
+    ------
+    SweepError
+        A key varied twice, more than :data:`MAX_MEMBERS` drive-offs, or a
+        grid point that breaks a check between values.
     """
+    check_grid(axes, profiles)
     points_vehicles, points = grid_vehicles(vehicle, axes)
     vehicles = [v for v in points_vehicles for _ in profiles]
     member_profiles = [p for _ in points_vehicles for p in profiles]
@@ -221,25 +255,6 @@ def run_sweep(vehicle, axes, profiles, progress=None) -> pd.DataFrame:
 def status_counts(table: pd.DataFrame) -> dict:
     """Members per status, most frequent first."""
     return {str(k): int(v) for k, v in table["status"].value_counts().items()}
-
-
-def write_csv_atomically(table: pd.DataFrame, path) -> None:
-    """Write ``table`` to ``path`` through a temporary file beside it, renamed into place.
-
-    A failure leaves ``path`` as it was and removes the temporary file.
-    """
-    path = Path(path)
-    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(temporary, 0o666 & ~umask)  # as an ordinary new file, not mkstemp's owner-only
-        with os.fdopen(handle, "w", newline="") as out:
-            table.to_csv(out, index=False)
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
 
 
 #: A sound sweep's floor on the slip time, s, and on the lock speed ratio (issue 11): below them a "launch"

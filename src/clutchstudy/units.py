@@ -7,7 +7,14 @@ throughout.
 
 Conventions: temperatures become kelvin (absolute, so "101 degC" is 374.15 K),
 angular speeds become rad/s (pint's revolution is 2 pi rad, so 1 rpm is
-2 pi / 60 rad/s), and percent becomes a fraction (12 % is 0.12).
+2 pi / 60 rad/s), percent becomes a fraction (12 % is 0.12) and a slope
+written as an angle becomes its tangent (12 deg is 0.2126).
+
+A unit text is read by a small grammar of its own (:func:`check_unit_text`)
+before pint sees it: unit names, ``*``, ``/``, spaces, parentheses and
+one-digit integer exponents.  pint's own parser evaluates any arithmetic it
+is given (``mm**9**9**9`` would run for ever), so it only ever gets text
+this grammar accepts.
 """
 from __future__ import annotations
 
@@ -61,6 +68,68 @@ def shown(value):
 
 #: Longest "value unit" text worth parsing; anything longer is not a quantity.
 _LONGEST_VALUE = 200
+
+#: Most factors (unit names and numbers) and deepest parentheses in one unit text.
+MAX_UNIT_FACTORS, MAX_UNIT_NESTING = 12, 3
+
+_UNIT_TOKEN = re.compile(r"""
+    (?P<space>\s+)
+  | (?P<name>°[^\W\d_]*|[^\W\d_]+(?:_[^\W\d_]+)*)  # mm, degC, µm, °C, °, degree_Celsius
+  | (?P<one>1(?![\d.eE]))                     # the 1 of 1/s
+  | (?P<power>(?:\*\*|\^)\s*(?:[-+]?[0-9](?![0-9.])|\(\s*[-+]?[0-9]\s*\)))  # ^2, **-1, ^(-2)
+  | (?P<bad_power>\*\*|\^)                     # any other exponent: 9**9, (2**2), -99
+  | (?P<operator>[*/])
+  | (?P<open>\()
+  | (?P<close>\))
+""", re.VERBOSE)
+
+
+def check_unit_text(text):
+    """Raise ValueError (saying why) unless ``text`` is a unit this package lets pint evaluate.
+
+    Grammar: factors (a unit name, or ``1`` as in ``1/s``) joined by ``*``,
+    ``/`` or spaces, grouped by at most :data:`MAX_UNIT_NESTING` levels of
+    parentheses, each factor or group raised at most once (``^`` or ``**``)
+    to an integer of one digit (so at most 9 either way); at most :data:`MAX_UNIT_FACTORS` factors.
+    ``%`` is a unit only on its own.  Nothing else (numbers, repeated
+    exponents, other symbols) reaches pint, whose parser would evaluate them.
+    """
+    if text.strip() in ("", "%"):  # no unit, or percent
+        return
+    if "%" in text:
+        raise ValueError("'%' is a unit only on its own (12 %)")
+    position, depth, factors, previous = 0, 0, 0, "operator"  # previous: what the last token ends
+    while position < len(text):
+        match = _UNIT_TOKEN.match(text, position)
+        if match is None:
+            raise ValueError(f"{text[position]!r} at character {position + 1} is not part of a unit")
+        kind, position = match.lastgroup, match.end()
+        if kind == "space":
+            continue
+        if kind in ("name", "one", "open"):
+            factors += 1
+            if factors > MAX_UNIT_FACTORS:
+                raise ValueError(f"more than {MAX_UNIT_FACTORS} factors")
+            if kind == "open":
+                depth += 1
+                if depth > MAX_UNIT_NESTING:
+                    raise ValueError(f"parentheses nested more than {MAX_UNIT_NESTING} deep")
+            previous = "operator" if kind == "open" else "factor"
+        elif kind == "close":
+            if depth == 0 or previous == "operator":
+                raise ValueError("unbalanced parentheses")
+            depth, previous = depth - 1, "factor"
+        elif kind in ("power", "bad_power"):
+            if kind == "bad_power" or previous != "factor":
+                raise ValueError("an exponent is one digit, given once after a unit (m^2, s^-1, (kg*m)^2)")
+            previous = "power"
+        elif previous == "operator":  # * or / after another operator or at the start
+            raise ValueError(f"{match.group()!r} at character {position} has no unit before it")
+        else:
+            previous = "operator"
+    if depth or previous == "operator":
+        raise ValueError("the unit is incomplete")
+
 
 _NUMBER = re.compile(r"\s*([+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)(?![\d.])\s*(.*?)\s*$")
 
@@ -125,11 +194,19 @@ def _angle_exponent(unit):
     return dict(ureg.Quantity(1.0, unit).to_root_units().unit_items()).get("radian", 0)
 
 
+def _slope_from_angle(quantity, path, value, expected):
+    """A slope (rise over run) written as an angle: its tangent, for angles from -90 to 90 deg exclusive."""
+    radians = np.asarray(quantity.to("radian").magnitude, dtype=float)
+    if not np.all(np.abs(radians) < np.pi / 2):
+        raise QuantityError(path, value, expected, "an angle of a slope lies between -90 and 90 deg")
+    return np.tan(radians)
+
+
 def _target_unit(expected_unit):
     return ureg.parse_units(expected_unit) if expected_unit else ureg.dimensionless
 
 
-def convert(magnitude, unit_text, expected_unit, path, value=None, example=None):
+def convert(magnitude, unit_text, expected_unit, path, value=None, example=None, slope=False):
     """Convert a magnitude (scalar or array) written in ``unit_text`` to ``expected_unit``.
 
     Parameters
@@ -146,6 +223,11 @@ def convert(magnitude, unit_text, expected_unit, path, value=None, example=None)
         The value as written, for the error message; defaults to the magnitude and unit.
     example : str, optional
         An example value for the error message.
+    slope : bool, default False
+        The value is a slope (rise over run, a plain number): an angle
+        (``12 deg``) is read as its tangent.  Without it an angle where none
+        is expected (``51.9 t*rad``, a friction coefficient of ``17 deg``)
+        is refused, as pint would drop the radian.
 
     Returns
     -------
@@ -155,7 +237,8 @@ def convert(magnitude, unit_text, expected_unit, path, value=None, example=None)
     Raises
     ------
     QuantityError
-        Missing unit, unknown unit or wrong dimension.
+        Missing unit, unknown unit (or one outside :func:`check_unit_text`'s
+        grammar), wrong dimension, or an angle where none belongs.
     """
     if value is None:
         value = f"{magnitude} {unit_text}".strip()
@@ -163,9 +246,13 @@ def convert(magnitude, unit_text, expected_unit, path, value=None, example=None)
     target = _target_unit(expected_unit)
     if not unit_text and not target.dimensionless:
         raise QuantityError(path, value, expected, "the unit is missing")
+    if len(unit_text) > _LONGEST_VALUE:
+        raise QuantityError(path, value, expected, f"unknown unit {shown(unit_text)}")
     try:
-        if len(unit_text) > _LONGEST_VALUE:
-            raise ValueError(unit_text)
+        check_unit_text(unit_text)
+    except ValueError as error:
+        raise QuantityError(path, value, expected, f"not a unit {shown(unit_text)}: {error}") from None
+    try:
         unit = ureg.parse_units(unit_text) if unit_text else ureg.dimensionless
     except Exception:  # pint's expression parser raises many unrelated types on bad text
         raise QuantityError(path, value, expected, f"unknown unit {shown(unit_text)}") from None
@@ -173,20 +260,32 @@ def convert(magnitude, unit_text, expected_unit, path, value=None, example=None)
     if quantity.dimensionality != ureg.Quantity(1.0, target).dimensionality:
         raise QuantityError(path, value, expected,
                             f"{unit_text!r} has the wrong dimension ({quantity.dimensionality})")
-    # pint treats the radian as dimensionless, so "2200 Hz" or "2200 1/s" would pass
-    # as 2200 rad/s; an angular speed must name its angle (rpm, rad/s, rev/s, deg/s).
-    if _angle_exponent(target) > 0 and _angle_exponent(unit) != _angle_exponent(target):
-        raise QuantityError(path, value, expected,
-                            f"{unit_text!r} names no angle; write rpm or rad/s")
+    # pint treats the radian as dimensionless, so "2200 Hz" would pass as 2200 rad/s, "51.9 t*rad" as
+    # 51.9 t and "12 deg" as a grade of 0.209: the angle of the unit must be the angle expected (a
+    # damping per radian may leave it implied), or a slope's angle, read as its tangent.
+    unit_angle, target_angle = _angle_exponent(unit), _angle_exponent(target)
+    if unit_angle != target_angle and not (target_angle < 0 and unit_angle == 0):
+        if slope and unit_angle == 1 and target_angle == 0 and quantity.dimensionless:
+            return _checked_finite(_slope_from_angle(quantity, path, value, expected), path, value, expected,
+                                   expected_unit)
+        if target_angle > 0 and unit_angle == 0:
+            raise QuantityError(path, value, expected, f"{unit_text!r} names no angle; write rpm or rad/s")
+        raise QuantityError(path, value, expected, f"{unit_text!r} holds an angle where none belongs"
+                            + (" (only a slope may be written as an angle)" if target_angle == 0 else ""))
     with np.errstate(over="ignore", invalid="ignore"):
         converted = quantity.to(target).magnitude
+    return _checked_finite(converted, path, value, expected, expected_unit)
+
+
+def _checked_finite(converted, path, value, expected, expected_unit):
+    """The converted magnitude(s) as a float or array, refusing what overflowed."""
     if not np.all(np.isfinite(converted)):
         raise QuantityError(path, value, expected,
                             f"not a finite number once converted to {expected_unit or 'a plain number'}")
     return float(converted) if np.ndim(converted) == 0 else np.asarray(converted, dtype=float)
 
 
-def parse_quantity(text, expected_unit, path, example=None):
+def parse_quantity(text, expected_unit, path, example=None, slope=False):
     """Parse ``"value unit"`` text into a float in the expected SI unit.
 
     Parameters
@@ -201,6 +300,8 @@ def parse_quantity(text, expected_unit, path, example=None):
         Dotted location of the value, named in any error.
     example : str, optional
         A typical value as a user writes it, quoted in any error.
+    slope : bool, default False
+        A slope: an angle is read as its tangent (see :func:`convert`).
 
     Returns
     -------
@@ -231,5 +332,5 @@ def parse_quantity(text, expected_unit, path, example=None):
         raise QuantityError(path, text, expected, "not a finite number") from None
     if not math.isfinite(magnitude):
         raise QuantityError(path, text, expected, "not a finite number")
-    return convert(magnitude, unit_text, expected_unit, path, value=text, example=example)
+    return convert(magnitude, unit_text, expected_unit, path, value=text, example=example, slope=slope)
 

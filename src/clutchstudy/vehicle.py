@@ -356,6 +356,8 @@ class Field:
         Dotted key whose value an absent optional field takes.
     default : object
         Value of an absent optional field without ``default_from``.
+    slope : bool
+        A slope (rise over run): an angle such as ``7 deg`` is read as its tangent.
     """
 
     kind: str
@@ -367,6 +369,7 @@ class Field:
     checks: tuple[Check, ...] = ()
     default_from: str | None = None
     default: object = None
+    slope: bool = False
 
     @property
     def optional(self):
@@ -600,8 +603,8 @@ SCHEMA: dict[str, Section | Field] = {
 
     "road": Section(cls=Road),
     "road.grade": Field(
-        "number", "", "road grade, rise over run", "12 %", "0-25 %",
-        "test-track data or road survey", (GRADE,)),
+        "number", "", "road grade, rise over run (an angle such as 7 deg is read as its tangent)", "12 %",
+        "0-25 %", "test-track data or road survey", (GRADE,), slope=True),
     "road.surface_coefficient": Field(
         "number", "", "road-surface factor C_h of the rolling resistance (Eq. 18)", "1.0",
         "1.0 smooth concrete, 1.2 worn concrete or cold blacktop, 1.5 hot blacktop",
@@ -783,7 +786,7 @@ def _read_sources(raw, field, key):
 def _read(raw, field, key, base):
     """SI value of one field, or raise QuantityError."""
     if field.kind in ("quantity", "number"):
-        return parse_quantity(raw, field.unit, key, field.example)
+        return parse_quantity(raw, field.unit, key, field.example, slope=field.slope)
     if field.kind == "table":
         return _read_table(raw, field, key)
     if field.kind == "file":
