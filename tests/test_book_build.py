@@ -195,7 +195,7 @@ def test_bad_vehicle_file_fails_before_executing(tmp_path):
     bad = tmp_path / "bad-truck.yaml"
     bad.write_text("engine: {inertia: 5 kg*m^2}\n")
     out = tmp_path / "out"
-    with pytest.raises(BookBuildError, match="bad-truck.yaml"):
+    with pytest.raises(VehicleFileError, match="bad-truck.yaml"):
         build_book(bad, out_dir=out)
     assert not out.exists()
     assert list(tmp_path.iterdir()) == [bad]  # no staging folder left behind

@@ -2,6 +2,7 @@
 import hashlib
 import os
 import sys
+import tempfile
 from pathlib import Path
 
 # The model's linear algebra is tiny (matrices of at most 7 x 7, thousands of
@@ -26,7 +27,7 @@ def numba_cache_dir(package_dir=Path(__file__).resolve().parent, cache_home=None
     package_dir : path
         The package's source directory (its ``*.py`` files are hashed).
     cache_home : path, optional
-        Default ``$XDG_CACHE_HOME``, else ``~/.cache``.
+        Default :func:`user_cache_home`.
 
     Returns
     -------
@@ -37,22 +38,62 @@ def numba_cache_dir(package_dir=Path(__file__).resolve().parent, cache_home=None
     for path in sorted(Path(package_dir).glob("*.py")):
         digest.update(path.name.encode())
         digest.update(path.read_bytes())
-    home = Path(cache_home or os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache")
+    home = Path(cache_home) if cache_home else user_cache_home()
     return home / "clutchstudy" / "numba" / digest.hexdigest()[:16]
 
 
-def _use_numba_cache_dir():
-    """Point numba at :func:`numba_cache_dir` unless NUMBA_CACHE_DIR is set or the directory cannot be made."""
-    if os.environ.get("NUMBA_CACHE_DIR"):
-        return
+def user_cache_home() -> Path:
+    """``$XDG_CACHE_HOME`` if it is an absolute path (the XDG specification ignores a relative one),
+    else ``~/.cache``; a relative path when there is no home at all (never used: see :func:`_writable`)."""
+    configured = os.environ.get("XDG_CACHE_HOME", "")
+    if os.path.isabs(configured):
+        return Path(configured)
     try:
-        directory = numba_cache_dir()
+        return Path.home() / ".cache"
+    except (RuntimeError, KeyError, OSError):  # no HOME and no password entry (a service user)
+        return Path("no-home")
+
+
+def _writable(directory: Path) -> bool:
+    """Make ``directory`` (absolute paths only) and try a file in it."""
+    if not directory.is_absolute():
+        return False
+    try:
         directory.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryFile(dir=directory):
+            return True
     except OSError:
-        return  # numba's own default (next to the source) still works
+        return False
+
+
+def _fallback_cache_dir() -> Path:
+    """The cache directory in the temporary folder, one per user (a read-only install with no usable home)."""
+    return numba_cache_dir(cache_home=Path(tempfile.gettempdir()) / f"clutchstudy-{os.getuid()}")
+
+
+def _use_numba_cache_dir() -> bool:
+    """Point numba at a writable cache directory; return False if there is none (compile without a cache).
+
+    The user's ``NUMBA_CACHE_DIR`` if set, else :func:`numba_cache_dir`,
+    else a directory in the temporary folder: a read-only install with a
+    read-only or missing home would otherwise fail at import ("no locator
+    available"), numba's own fallback beside the source being read-only too.
+    Without any, every process compiles the kernels afresh (about 20 s on a
+    2-core machine) instead of loading them (under 1 s).
+    """
+    candidates = [Path(os.environ["NUMBA_CACHE_DIR"])] if os.environ.get("NUMBA_CACHE_DIR") else []
+    try:
+        candidates += [numba_cache_dir(), _fallback_cache_dir()]
+    except (OSError, RuntimeError):  # no temporary folder at all
+        pass
+    directory = next((c for c in candidates if _writable(c)), None)
+    if directory is None:
+        return False
     os.environ["NUMBA_CACHE_DIR"] = str(directory)
     if "numba" in sys.modules:  # imported before us: its configuration has already read the environment
         sys.modules["numba"].config.CACHE_DIR = str(directory)
+    return True
 
 
-_use_numba_cache_dir()
+#: Whether the compiled kernels are cached on disk (``cache=`` of every ``njit``): see :func:`_use_numba_cache_dir`.
+NUMBA_CACHE = _use_numba_cache_dir()

@@ -31,7 +31,7 @@ import numpy as np
 import pandas as pd
 from numba import njit, prange
 
-from . import clutch, life, limits, pedal, thermal
+from . import NUMBA_CACHE, clutch, life, limits, pedal, thermal
 from .driveoff import (FIXED_POINT_TOLERANCE, SOUND_STATUSES, STATUSES, ReleaseSearch, _launch_error,
                        simulate_driveoff)
 from .integrator import COLUMNS, OUT, STALLED, SUMMARY, SYNCHRONISED, TIMED_OUT, integrate_driveoff
@@ -114,7 +114,7 @@ CELSIUS = 273.15
 _SLIP = OUT["slip_time_s"]
 
 
-@njit(parallel=True, cache=True, error_model="numpy")  # as the kernel (clutchstudy.integrator._compiled)
+@njit(parallel=True, cache=NUMBA_CACHE, error_model="numpy")  # as the kernel (clutchstudy.integrator._compiled)
 def _integrate_members(p, members, profiles, zones, temps0, chunks, statuses, summaries):
     """Integrate members ``members`` of the bundle ``p`` once each, with zones ``zones``, in parallel chunks.
 

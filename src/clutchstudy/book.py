@@ -103,6 +103,10 @@ class BookOutputError(ValueError):
     """An output folder the build must not write into (exit 2); the message names it."""
 
 
+class BookInputError(ValueError):
+    """A vehicle whose book cannot be built (exit 2): the message names the file, the page and why."""
+
+
 def resolve_repo_path(path: str | os.PathLike) -> Path:
     """Resolve a path given relative to the repository root.
 
@@ -398,29 +402,34 @@ def _validate_vehicle(path: Path) -> None:
     need it); and the 100-drive-off duty cycle must stay within the life
     curve unless the file allows extrapolation (the life and Table 1 pages
     need it).  Each failure names the vehicle file, the notebook and the reason.
+
+    Raises
+    ------
+    VehicleFileError
+        The file does not load (the command line's exit 2).
+    LaunchError
+        A profile cannot launch (exit 3).
+    LifeCurveRangeError
+        The duty cycle lies beyond the life curve (exit 2).
     """
     from clutchstudy.cycle import run_cycle
     from clutchstudy.driveoff import LaunchError, simulate_driveoff
-    from clutchstudy.life import LifeCurveError, LifeCurveRangeError
-    from clutchstudy.vehicle import VehicleFileError, load_vehicle
+    from clutchstudy.life import LifeCurveRangeError
+    from clutchstudy.vehicle import load_vehicle
 
-    try:
-        vehicle = load_vehicle(path)
-    except (VehicleFileError, OSError) as exc:
-        # load_vehicle's messages start with the file name already.
-        reason = str(exc) if str(path) in str(exc) else f"{path}: {exc}"
-        raise BookBuildError(f"vehicle file {reason}") from None
+    vehicle = load_vehicle(path)
     for profile in (1, 2, 3):
         try:
             simulate_driveoff(vehicle, profile)
         except LaunchError as exc:
-            raise BookBuildError(f"vehicle file {path}: notebook book/templates/driveoff.ipynb (profile {profile}) "
-                                 f"cannot run: the vehicle cannot launch: {exc}") from None
+            raise LaunchError(f"vehicle file {path}: notebook book/templates/driveoff.ipynb (profile {profile}) "
+                              f"cannot run: {exc}", exc.kind) from None
     try:
         run_cycle(vehicle, 1, 100, 60.0, allow_incomplete=True)
-    except (LifeCurveRangeError, LifeCurveError) as exc:
-        raise BookBuildError(f"vehicle file {path}: notebook book/templates/life.ipynb cannot run: the 100-drive-off "
-                             f"duty cycle (profile 1, 60 s apart) is beyond the life curve: {exc}") from None
+    except LifeCurveRangeError as exc:
+        raise BookInputError(f"vehicle file {path}: notebook book/templates/life.ipynb cannot run: the "
+                             f"100-drive-off duty cycle (profile 1, 60 s apart) is beyond the life curve: "
+                             f"{exc}") from None
 
 
 def check_out_dir(out_dir) -> Path:
@@ -441,7 +450,15 @@ def check_out_dir(out_dir) -> Path:
     BookOutputError
         Naming the folder and why; nothing has been touched.
     """
-    out = Path(out_dir).expanduser().resolve()
+    from clutchstudy.outputs import OutputError, check_name
+
+    try:
+        check_name(out_dir, "--out")
+        out = Path(out_dir).expanduser().resolve()
+    except (OutputError, OSError, RuntimeError) as error:  # RuntimeError: a symlink loop
+        raise BookOutputError(str(error) if isinstance(error, OutputError) else
+                              f"--out {out_dir}: not a usable path: {getattr(error, 'strerror', None) or error}") \
+            from None
     repo, build = REPO_ROOT.resolve(), (REPO_ROOT / "_build").resolve()
     if repo.is_relative_to(out):
         raise BookOutputError(f"--out {out}: holds the repository's sources ({repo}); choose a folder of its own")

@@ -34,7 +34,7 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from . import clutch, pedal
+from . import NUMBA_CACHE, clutch, pedal
 
 #: Columns of the history array the integrator fills, one row per step end.
 COLUMNS = (
@@ -120,7 +120,7 @@ class KernelInputs(NamedTuple):
 #: float division the test of its divisor for zero and the Python exception
 #: it would raise, which halves the cost of a step; no divisor can be zero
 #: (each is a validated positive parameter, or guarded where it is computed).
-_compiled = njit(cache=True, error_model="numpy")
+_compiled = njit(cache=NUMBA_CACHE, error_model="numpy")
 
 _friction_coefficient = _compiled(clutch.friction_coefficient)
 _position_in_zone = _compiled(pedal.position_in_zone)

@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from .units import QuantityError, convert
+from .units import QuantityError, convert, shown
 
 #: Units the life-curve file is written in by :func:`write_life_curve`.
 FILE_POWER_UNIT = "W/cm^2"
@@ -35,6 +35,10 @@ _W_PER_M2_PER_W_PER_CM2 = 1e4
 #: the calibrated anchors are powers the model computes, and a round trip
 #: through the file's units must not turn them into range errors.
 _EDGE_RTOL = 1e-9
+
+#: Smallest step between two powers of a life curve, relative: a curve read off a log-log figure
+#: resolves no finer, and closer points make a power law steep enough to give infinite wear.
+MIN_POWER_STEP = 0.01
 
 
 class LifeCurveError(ValueError):
@@ -114,21 +118,34 @@ def _validated_points(points, source):
     for i, pair in enumerate(points):
         if (not isinstance(pair, (list, tuple)) or len(pair) != 2
                 or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in pair)):
-            raise LifeCurveError(source, f"points[{i}]", f"got {pair!r}, expected [power, life] numbers")
-    values = np.array(points, dtype=float)
+            raise LifeCurveError(source, f"points[{i}]", f"got {shown(pair)}, expected [power, life] numbers")
+    values = np.array([[_float_or_inf(v) for v in pair] for pair in points])  # no float holds 10**400
     for i, pair in enumerate(values):
         if not np.all(np.isfinite(pair)) or np.any(pair <= 0.0):
-            raise LifeCurveError(source, f"points[{i}]", f"got {points[i]!r}, power and life must be positive")
+            raise LifeCurveError(source, f"points[{i}]", f"got {shown(points[i])}, power and life must be "
+                                                         "positive finite numbers")
     power, life = values[:, 0], values[:, 1]
     not_increasing = np.flatnonzero(np.diff(power) <= 0.0)
     if not_increasing.size:
         raise LifeCurveError(source, f"points[{not_increasing[0] + 1}]",
                              "power must increase strictly (sort the points by power)")
+    too_close = np.flatnonzero(power[1:] < power[:-1] * (1.0 + MIN_POWER_STEP))
+    if too_close.size:
+        raise LifeCurveError(source, f"points[{too_close[0] + 1}]",
+                             f"power within {MIN_POWER_STEP:.0%} of the point before; points of a life curve "
+                             f"must lie at least {MIN_POWER_STEP:.0%} apart in power")
     not_decreasing = np.flatnonzero(np.diff(life) >= 0.0)
     if not_decreasing.size:
         raise LifeCurveError(source, f"points[{not_decreasing[0] + 1}]",
                              "life must decrease strictly as the power increases")
     return power, life
+
+
+def _float_or_inf(value):
+    try:
+        return float(value)
+    except OverflowError:
+        return np.inf
 
 
 def _read_only(array):

@@ -4,6 +4,8 @@ from __future__ import annotations
 import numpy as np
 from numba import get_num_threads, njit, prange
 
+from . import NUMBA_CACHE
+
 #: Coefficients b_0 ... b_13 of the [13/13] Padé approximant of exp (Higham 2005, Table 2.3).
 _PADE13 = np.array([64764752532480000.0, 32382376266240000.0, 7771770303897600.0, 1187353796428800.0,
                     129060195264000.0, 10559470521600.0, 670442572800.0, 33522128640.0, 1323241920.0,
@@ -13,7 +15,7 @@ _PADE13 = np.array([64764752532480000.0, 32382376266240000.0, 7771770303897600.0
 _THETA13 = 5.371920351148152
 
 
-@njit(cache=True)
+@njit(cache=NUMBA_CACHE)
 def _matmul(a, b, out):
     """out = a @ b for small square matrices, without allocating."""
     n = a.shape[0]
@@ -25,7 +27,7 @@ def _matmul(a, b, out):
             out[i, j] = acc
 
 
-@njit(cache=True)
+@njit(cache=NUMBA_CACHE)
 def _solve_in_place(lhs, rhs):
     """rhs = lhs⁻¹ rhs by Gaussian elimination with partial pivoting; lhs is overwritten."""
     n = lhs.shape[0]
@@ -52,7 +54,7 @@ def _solve_in_place(lhs, rhs):
             rhs[col, j] = acc / lhs[col, col]
 
 
-@njit(cache=True)
+@njit(cache=NUMBA_CACHE)
 def _pade_part(A2, A4, A6, top, inner, out):
     """out = A6 (b[top] A6 + b[top-2] A4 + b[top-4] A2) + b[top-6] A6 + b[top-8] A4 + b[top-10] A2 + b[top-12] I."""
     b = _PADE13
@@ -67,7 +69,7 @@ def _pade_part(A2, A4, A6, top, inner, out):
                 + (b[top - 12] if i == j else 0.0)
 
 
-@njit(cache=True)
+@njit(cache=NUMBA_CACHE)
 def _expm(M, out):
     """out = exp(M) of one square matrix by scaling and squaring with the [13/13] Padé approximant.
 
@@ -109,7 +111,7 @@ def _expm(M, out):
         out[:, :] = inner
 
 
-@njit(parallel=True, cache=True)
+@njit(parallel=True, cache=NUMBA_CACHE)
 def _expm_stack(stack):
     """exp of each matrix of a (k, n, n) stack, the matrices shared among the threads."""
     out = np.empty_like(stack)
@@ -209,7 +211,7 @@ def zero_order_hold(A, B, dt):
     return exp[..., :n, :n], exp[..., :n, n:]
 
 
-@njit(parallel=True, cache=True)
+@njit(parallel=True, cache=NUMBA_CACHE)
 def _repeat_stack(Phi, Gamma, times, chunks):
     """Φᵏ and (Σ Φʲ) Γ of each system of a (k, n, n) / (k, n, m) stack, in ``chunks`` parallel chunks."""
     power = np.empty_like(Phi)

@@ -91,6 +91,9 @@ _BASE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 _PLAIN_INT = re.compile(r"-?(?:0|[1-9][0-9]*)")
 _PLAIN_FLOAT = re.compile(r"-?[0-9]+\.[0-9]*(?:[eE][-+][0-9]+)?")
 _STANDARD_COLLECTION_TAGS = (None, "tag:yaml.org,2002:map", "tag:yaml.org,2002:seq")
+_NUMBER_TAGS = ("tag:yaml.org,2002:int", "tag:yaml.org,2002:float")
+#: YAML 1.1 number forms that YAML 1.2 (and a reader) take differently: 010 is 8, 1:00 is 60.
+_AMBIGUOUS_NUMBER = re.compile(r"[-+]?(?:0[0-9_]+|0[xXbB].*|.*:.*|.*_.*)")
 
 
 class _Refused(Exception):
@@ -109,6 +112,10 @@ def _scalar(loader, event):
         if _PLAIN_FLOAT.fullmatch(event.value):
             return float(event.value)
     tag = event.tag if event.tag not in (None, "!") else loader.resolve(yaml.ScalarNode, event.value, event.implicit)
+    if not event.style and tag in _NUMBER_TAGS and _AMBIGUOUS_NUMBER.fullmatch(event.value):
+        raise _Refused(f"line {_line(event)}: {shown(event.value)} is a YAML 1.1 octal, hexadecimal, binary, "
+                       "sexagesimal or underscored number (010 reads as 8, 1:00 as 60); write it in plain "
+                       "decimals, or quote it")
     node = yaml.ScalarNode(tag, event.value, event.start_mark, event.end_mark, event.style)
     return loader.construct_object(node, deep=True)
 
@@ -289,6 +296,17 @@ def less_than(ref):
     return Check("less than {0}", lambda v, r: v < r, (ref,))
 
 
+#: Narrowest facing, as a share of the outer radius: a real one is 30-45 % of it, and a sliver of
+#: facing would concentrate a drive-off's energy into millions of J/cm^2.
+FACING_WIDTH = 0.1
+
+
+def narrower_than(ref, share):
+    """The value (an inner radius) leaves a ring at least ``share`` of ``ref`` (the outer radius) wide."""
+    return Check(f"at most {1 - share:g} x {{0}} (a facing at least {share:.0%} of the outer radius wide)",
+                 lambda v, r: v <= (1.0 - share) * r, (ref,))
+
+
 def at_most(ref):
     return Check("at most {0}", lambda v, r: v <= r, (ref,))
 
@@ -387,7 +405,7 @@ class Field:
             "text": f"text (e.g. {self.example!r})",
             "flag": "true or false",
             "file": f"a file path relative to the vehicle file, or 'reference' (e.g. {self.example!r})",
-            "paths": "a list of dotted keys of this file (e.g. [driver.launch_speed])",
+            "paths": "a list of dotted keys of numbers of this file (e.g. [driver.launch_speed])",
             "sources": ("a mapping of dotted keys to {status: one of " + ", ".join(SOURCE_STATUSES)
                         + ", cite: bibliography key, note: text} (e.g. " + self.example + ")"),
         }[self.kind]
@@ -503,10 +521,10 @@ SCHEMA: dict[str, Section | Field] = {
     "clutch.inner_radius": Field(
         "quantity", "m", "inner radius R_i of the friction facings", "120 mm",
         "0.55-0.7 x R_o", "clutch catalogue or facing drawing",
-        (NON_NEGATIVE, less_than("clutch.outer_radius"))),
+        (NON_NEGATIVE, less_than("clutch.outer_radius"), narrower_than("clutch.outer_radius", FACING_WIDTH))),
     "clutch.faces": Field(
         "integer", "", "number of friction faces N", "2", "2 (single disc) or 4 (twin disc)",
-        "clutch type", (POSITIVE,)),
+        "clutch type", (POSITIVE, between(1, 8, ""))),
     "clutch.mean_radius_model": Field(
         "text", "", "effective friction radius of Eq. 3: uniform_pressure (new facings) or "
         "uniform_wear (worn-in facings)", "uniform_pressure", "uniform_pressure",
@@ -564,7 +582,7 @@ SCHEMA: dict[str, Section | Field] = {
     "driveline.driven_wheels": Field(
         "integer", "", "wheels whose inertia sits at the drive-shaft ends", "8",
         "2 (single tyres) or 4 (twin tyres) per drive axle", "vehicle specification",
-        (POSITIVE,)),
+        (POSITIVE, between(2, 16, ""))),
     **_shaft("driveline.propeller_shaft", "propeller shaft, gearbox to final drive",
              "120 mm", "110 mm", "1.8 m", "1500 N*m*s/rad"),
     **_shaft("driveline.drive_shaft_left", "left drive (half) shaft",
@@ -573,7 +591,7 @@ SCHEMA: dict[str, Section | Field] = {
              "60 mm", "0 mm", "0.95 m", "3000 N*m*s/rad"),
     "driveline.driven_axles": Field(
         "integer", "", "driven axles, each with a left and a right drive shaft as above", "2",
-        "1 (4x2) or 2 (6x4 tandem)", "vehicle specification", (POSITIVE,)),
+        "1 (4x2) or 2 (6x4 tandem)", "vehicle specification", (POSITIVE, between(1, 4, ""))),
     "driveline.allowable_shear_stress": Field(
         "quantity", "Pa", "torsional shear stress a drive shaft may carry in a launch", "700 MPa",
         "500-900 MPa for induction-hardened axle shafts", "shaft supplier; materials handbook",
@@ -753,12 +771,12 @@ def _read_file(raw, field, key, base):
 def _read_paths(raw, field, key):
     if not isinstance(raw, list) or not all(isinstance(item, str) for item in raw):
         raise QuantityError(key, raw, field.expected(), "not a list of dotted keys")
-    values = [k for k, e in SCHEMA.items() if isinstance(e, Field) and e.kind != "paths"]
+    values = [k for k, e in SCHEMA.items() if isinstance(e, Field) and e.kind in ("quantity", "number")]
     unknown = [item for item in raw if item not in values]
     if unknown:
         hints = "; ".join(f"{shown(item)}{_suggest(item, values)}" for item in unknown[:3])
         hints += f" and {len(unknown) - 3} more" if len(unknown) > 3 else ""
-        raise QuantityError(key, raw, field.expected(), f"no such value: {hints}")
+        raise QuantityError(key, raw, field.expected(), f"no such number of the file: {hints}")
     return tuple(raw)
 
 
