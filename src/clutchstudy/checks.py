@@ -22,6 +22,7 @@ import numpy as np
 from . import clutch, engine, life
 from .model import build_model, reduced_resistance
 from .parameters import VehicleSpec
+from .units import printable
 
 #: Range of the clutch capacity at the end of the modulation zone, as a multiple
 #: of the engine's peak torque, inside which the drive-off's fixed point is
@@ -457,7 +458,7 @@ def format_summary(vehicle: VehicleSpec) -> str:
     """
     s = vehicle_summary(vehicle)
     low, high = CAPACITY_RATIO_RANGE
-    out = [f"{Path(vehicle.source).name}: {vehicle.name}"]
+    out = [f"{printable(Path(vehicle.source).name)}: {printable(vehicle.name)}"]
     for entry in _LINES:
         if entry[1] is None:
             out.append(f"{entry[0]}:")

@@ -26,6 +26,7 @@ from .limits import FACING_DEGRADATION_TEMPERATURE
 from .model import build_model
 from .parameters import VehicleSpec
 from .statespace import zero_order_hold
+from .units import printable
 
 
 RAD_S_TO_RPM = 30.0 / np.pi
@@ -547,7 +548,9 @@ def markdown_table(frame: pd.DataFrame, index=True) -> str:
 
     The index levels become the first columns when ``index`` is true; a
     MultiIndex level repeats its label only where it changes.  Cells are
-    written with ``str`` (a negative zero as 0.0); a ``|`` inside a cell is escaped, and words longer
+    written with ``str`` (a negative zero as 0.0); a ``|`` inside a cell is escaped, HTML outside code
+    spans is shown as text (``<`` as an entity) (a name or a column from a vehicle file cannot add markup to the page), control
+    characters are written as escapes (:func:`clutchstudy.units.printable`), and words longer
     than :data:`LONG_WORD` characters may break after '/', '.' and '_'
     (zero-width spaces), so that paths and dotted keys do not widen the table
     beyond the page.
@@ -570,7 +573,7 @@ def markdown_table(frame: pd.DataFrame, index=True) -> str:
     def cell(value):
         if isinstance(value, float) and value == 0.0:
             value = 0.0  # a deviation that rounds to zero reads 0.0, never -0.0
-        return _breakable(str(value).replace("|", "\\|").replace("\n", " "))
+        return _breakable(_no_html(printable(str(value).replace("\n", " "))).replace("|", "\\|"))
 
     lines = ["| " + " | ".join(cell(c) for c in columns) + " |",
              "| " + " | ".join("---" for _ in columns) + " |"]
@@ -668,6 +671,46 @@ def show_statuses(statuses) -> None:
         display(Markdown(text))
 
 
+#: ASCII punctuation that Markdown or MyST may act on inside one line of text (HTML, entities, emphasis,
+#: code, roles, links, math, tables); written with a backslash, each is read as itself.  The rest (``#``,
+#: ``-``, ``+``, ``:``) acts only at the start of a line, and :func:`markdown_text` never starts one.
+_MARKDOWN_ACTIVE = re.compile(r"([\\`*_{}\[\]<>&$|~])")
+
+
+def markdown_text(text) -> str:
+    """Text a vehicle file brings (its name, a note, a unit), as Markdown that shows it as written.
+
+    Control characters become visible escapes (:func:`clutchstudy.units.printable`:
+    a newline cannot start a directive, ESC no terminal sequence) and
+    Markdown's active punctuation, ``<``, ``>`` and ``&`` included, is escaped
+    with backslashes, so ``<script>`` or ``<img onerror=...>`` is shown as
+    text, never run in a reader's browser.
+    """
+    return _MARKDOWN_ACTIVE.sub(r"\\\1", printable(text))
+
+
+#: What :func:`_no_html` passes through: code spans and backslash escapes (each is text already).
+_TEXT_ALREADY = re.compile(r"(?<!`)(`+)(?!`).+?(?<!`)\1(?!`)|\\.|<")  # a code span closes on a run as long
+
+
+def _no_html(text: str) -> str:
+    """``<`` (which alone opens HTML) as an entity, except inside code spans and where a backslash escapes it."""
+    return _TEXT_ALREADY.sub(lambda m: html.escape(m.group(), quote=False) if len(m.group()) == 1 else m.group(),
+                             text)
+
+
+def markdown_code(text) -> str:
+    """Text a vehicle file brings (a file name, a path) as a Markdown code span that shows it as written.
+
+    Inside a code span nothing is markup; the fence is one backtick longer
+    than the longest run of backticks in the text, so none can close it.
+    """
+    text = printable(text)
+    fence = "`" * (max((len(run) for run in re.findall("`+", text)), default=0) + 1)
+    pad = " " if text.startswith("`") or text.endswith("`") else ""
+    return f"{fence}{pad}{text}{pad}{fence}"
+
+
 def data_uri_link(content: str | bytes, filename: str, label: str, mime: str = "text/plain") -> str:
     """An HTML link that downloads ``content`` (text as UTF-8) as ``filename``, self-contained (a data: URI)."""
     raw = content.encode("utf-8") if isinstance(content, str) else content
@@ -714,11 +757,12 @@ def vehicle_banner(vehicle_file, template: str, parameters: dict | None = None) 
     else:
         status = ("not calibrated to the paper: the paper's numbers on this page belong to the paper's truck "
                   "and are shown for context only")
-    download = data_uri_link(path.read_text(encoding="utf-8"), path.name, f"download {path.name}", "text/yaml")
-    return (f":::{{admonition}} Vehicle: {vehicle.name}\n:class: note vehicle-banner\n"
-            f"Computed for the vehicle file `{path.name}` ({download}): "
+    download = data_uri_link(path.read_text(encoding="utf-8"), printable(path.name), f"download {printable(path.name)}",
+                             "text/yaml")
+    return (f":::{{admonition}} Vehicle: {markdown_text(vehicle.name)}\n:class: note vehicle-banner\n"
+            f"Computed for the vehicle file {markdown_code(path.name)} ({download}): "
             f"{vehicle.body.mass / 1000:.4g} t on a {vehicle.road.grade * 100:.4g} % grade; {status}.\n\n"
-            f"Rerun this page: `{rerun_command(template, vehicle_file, parameters)}`\n:::")
+            f"Rerun this page: {markdown_code(rerun_command(template, vehicle_file, parameters))}\n:::")
 
 
 def show_banner(vehicle_file, template: str, parameters: dict | None = None) -> None:
