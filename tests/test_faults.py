@@ -251,16 +251,15 @@ def test_work_folders_get_the_usual_permissions(tmp_path):
 # --------------------------------------------------------------------------- calibrate's life curve
 
 def test_calibrate_points_the_vehicle_at_its_own_curve_or_the_named_reference(truck):
-    from clutchstudy.calibration import curve_path, point_at_curve
+    from clutchstudy.calibration import curve_path, curve_pointer_text
     comment = "# reconstructed Fig. 15"
     # A comment on the line (the shipped files keep their sources as data, a user's file may comment)
-    truck.write_text(truck.read_text().replace("  curve_file: reference\n", f"  curve_file: reference   {comment}\n"))
-    assert comment in truck.read_text()
-    point_at_curve(truck, curve_path(truck))
-    assert "  curve_file: truck.life-curve.yaml   " + comment in truck.read_text()
-    point_at_curve(truck, REFERENCE_LIFE_CURVE)  # only when the user names the package's curve
-    assert "  curve_file: reference   " + comment in truck.read_text()
-    assert listing(truck.parent) == ["truck.yaml"]
+    text = truck.read_text().replace("  curve_file: reference\n", f"  curve_file: reference   {comment}\n")
+    assert comment in text
+    text = curve_pointer_text(text, truck, curve_path(truck))
+    assert "  curve_file: truck.life-curve.yaml   " + comment in text
+    text = curve_pointer_text(text, truck, REFERENCE_LIFE_CURVE)  # only when the user names the package's curve
+    assert "  curve_file: reference   " + comment in text
 
 
 def test_calibrate_refuses_to_write_its_curve_onto_the_vehicle_file(capsys, truck):

@@ -22,10 +22,12 @@ the §4.2 wear volumes, and the comparison with the experiment.
 """
 from __future__ import annotations
 
+import copy
 import dataclasses
 import datetime as _dt
 import os
 import re
+import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -37,11 +39,19 @@ from .cycle import run_cycle
 from .driveoff import simulate_driveoff
 from .linear import linear_model
 from .model import build_model
-from .outputs import write_atomically
+from .outputs import write_together
 from .paperdata import load_section4, load_table1
-from .vehicle import REFERENCE_LIFE_CURVE, load_vehicle
+from .vehicle import REFERENCE_LIFE_CURVE, VehicleFileError, load_vehicle, load_vehicle_text, parse_yaml
 
 CELSIUS = 273.15
+
+#: Largest residual of a calibration target, percent, that counts as fitted: the reference truck's
+#: are below 0.001 %; a file whose other values keep the fit from the targets is refused, not written.
+RESIDUAL_TOLERANCE_PERCENT = 1.0
+
+
+class CalibrationError(ValueError):
+    """A vehicle file ``calibrate`` cannot fit or cannot rewrite in place (exit 2); nothing was written."""
 
 #: (dotted path, YAML unit, SI per YAML unit, significant digits written) of each free parameter.
 FREE_PARAMETERS = {
@@ -52,6 +62,8 @@ FREE_PARAMETERS = {
     "thermal.plate_mass": ("kg", 1.0, 6),
     "thermal.plate_conductance": ("W/K", 1.0, 6),
 }
+#: Masses, kg, between which the linear block looks for the laden mass.
+MASS_SEARCH = (5e3, 1.0e5)
 #: Bounds (SI) that keep each fitted value physical.
 BOUNDS = {
     "driver.modulation_end_travel": (0.3e-3, 1.0e-3),
@@ -144,7 +156,13 @@ def _fit_linear(vehicle, targets):
     def slip_error(mass):
         return linear_model(with_parameters(fitted, {"vehicle.mass": mass})).slip_time - t_target
 
-    mass = brentq(slip_error, 5e3, 1.0e5, xtol=1e-3)
+    low, high = MASS_SEARCH
+    try:
+        mass = brentq(slip_error, low, high, xtol=1e-3)
+    except ValueError:  # the slip time at both ends of the search lies on one side of the target
+        raise CalibrationError(f"vehicle.mass: no mass from {low / 1e3:g} to {high / 1e3:g} t gives this vehicle the "
+                               f"paper's linear slip time of {t_target:g} s (its other values, such as the gear "
+                               "ratios, keep it from that target); nothing was written") from None
     return {"driver.launch_speed": speed, "vehicle.mass": mass}
 
 
@@ -224,10 +242,15 @@ def sensitivities(vehicle, step=0.01) -> dict:
 def calibrate(vehicle_file, curve_file=None) -> dict:
     """Fit the free parameters of ``vehicle_file`` and write them back, with a report beside it.
 
-    Three files are written, each through a temporary file so a failure leaves
-    it as it was: ``vehicle_file`` itself (the fitted values, marked
-    calibrated, and ``life.curve_file`` pointing at the fitted curve), the
-    report ``<stem>.calibration.yaml`` and the fitted life curve.
+    A transaction: the file is read and checked, the fit computed and the
+    rewritten file checked to read back as the original with only the fitted
+    values, ``calibrated:`` and ``life.curve_file`` changed, before anything
+    is written.  Then three files are written together (each complete before
+    the first is replaced, permissions kept): ``vehicle_file`` itself (the
+    fitted values, marked calibrated, and ``life.curve_file`` pointing at the
+    fitted curve), the report ``<stem>.calibration.yaml`` and the fitted life
+    curve.  A fit whose residuals exceed :data:`RESIDUAL_TOLERANCE_PERCENT`
+    writes nothing.
 
     Parameters
     ----------
@@ -242,10 +265,20 @@ def calibrate(vehicle_file, curve_file=None) -> dict:
     -------
     dict
         The report.
+
+    Raises
+    ------
+    CalibrationError
+        The file's layout cannot be rewritten in place (flow style, a block
+        list, another indentation), no value fits, or the residuals exceed
+        the tolerance; nothing was written.
+    VehicleFileError
+        The file is not a valid vehicle file.
     """
     vehicle_file = Path(vehicle_file)
     curve_file = Path(curve_file) if curve_file is not None else curve_path(vehicle_file)
     vehicle = load_vehicle(vehicle_file)
+    original = vehicle_file.read_text(encoding="utf-8")
     targets = paper_targets()
     fitted = _fit_linear(vehicle, targets)
     vehicle = with_parameters(vehicle, fitted)
@@ -256,17 +289,21 @@ def calibrate(vehicle_file, curve_file=None) -> dict:
     th_paths = ["thermal.plate_mass", "thermal.plate_conductance"]
     fitted.update(_fit_block(vehicle, th_paths, _thermal_residuals(targets),
                              [get_parameter(vehicle, p) for p in th_paths]))
-    write_parameters(vehicle_file, fitted)
-    vehicle = load_vehicle(vehicle_file)  # what is written (rounded) is what is reported
+    with_values = _rewritten(original, vehicle_file, lambda text: parameters_text(text, vehicle_file, fitted))
+    vehicle = load_vehicle_text(with_values, vehicle_file)  # what is written (rounded) is what is reported
     # Life curve: the two §4.2 lives at this model's mean specific friction powers.
     powers = [section42_case(vehicle, interval, assess_life=False).mean_specific_friction_power
               for interval in (60, 15)]
     lives = [targets["life 10 x 60 s [h]"] * 3600.0, targets["life 10 x 15 s [h]"] * 3600.0]
-    write_atomically(curve_file, lambda tmp: life.write_life_curve(tmp, np.array(powers), np.array(lives),
-                                                                    LIFE_PROVENANCE))
-    point_at_curve(vehicle_file, curve_file)
-    vehicle = load_vehicle(vehicle_file)
-    values = model_values(vehicle)
+    curve_text = life.life_curve_text(np.array(powers), np.array(lives), LIFE_PROVENANCE, curve_file)
+    new_text = _rewritten(with_values, vehicle_file, lambda text: curve_pointer_text(text, vehicle_file, curve_file))
+    _check_round_trip(original, new_text, vehicle_file, fitted, curve_file)
+    with tempfile.TemporaryDirectory(prefix="clutchstudy-calibration-") as staging:
+        staged_curve = Path(staging) / "life-curve.yaml"
+        staged_curve.write_text(curve_text, encoding="utf-8")
+        vehicle = dataclasses.replace(vehicle, life=dataclasses.replace(vehicle.life, curve_file=str(staged_curve)))
+        values = model_values(vehicle)
+        sensitivity = sensitivities(vehicle)
     report = {
         "vehicle_file": vehicle_file.name,
         "date": _dt.date.today().isoformat(),
@@ -278,11 +315,60 @@ def calibrate(vehicle_file, curve_file=None) -> dict:
         "targets": {name: {"paper": targets[name], "model": float(values[name]),
                            "residual_percent": float(100 * _relative(values[name], targets[name]))}
                     for name in targets},
-        "sensitivity": sensitivities(vehicle),
+        "sensitivity": sensitivity,
     }
-    text = "# Written by `clutchstudy calibrate`; do not edit by hand.\n" + yaml.safe_dump(report, sort_keys=False)
-    write_atomically(report_path(vehicle_file), lambda tmp: Path(tmp).write_text(text, encoding="utf-8"))
+    _check_residuals(report["targets"])
+    report_text = "# Written by `clutchstudy calibrate`; do not edit by hand.\n" + yaml.safe_dump(report, sort_keys=False)
+    write_together([(curve_file, lambda tmp: Path(tmp).write_text(curve_text, encoding="utf-8")),
+                    (report_path(vehicle_file), lambda tmp: Path(tmp).write_text(report_text, encoding="utf-8")),
+                    (vehicle_file, lambda tmp: Path(tmp).write_text(new_text, encoding="utf-8"))])
     return report
+
+
+def _check_residuals(targets):
+    """Refuse a fit that leaves any target beyond :data:`RESIDUAL_TOLERANCE_PERCENT`."""
+    missed = {name: t["residual_percent"] for name, t in targets.items()
+              if not abs(t["residual_percent"]) <= RESIDUAL_TOLERANCE_PERCENT}
+    if missed:
+        listed = ", ".join(f"{name} {value:+.3g} %" for name, value in missed.items())
+        raise CalibrationError(f"the fit misses {len(missed)} target(s) by more than {RESIDUAL_TOLERANCE_PERCENT:g} %: "
+                               f"{listed}; values calibrate does not fit (such as thermal."
+                               "plate_conductance_cooling) may hold it off; nothing was written")
+
+
+#: What a file must look like for calibrate to rewrite it in place.
+_LAYOUT = ("block style with two-space indentation, `life:` as a block holding `curve_file:`, and `calibrated:` "
+           "absent or a one-line list, as `clutchstudy new-vehicle` writes")
+
+
+def _rewritten(text, vehicle_file, rewrite):
+    """``rewrite(text)``, or CalibrationError naming the layout calibrate can edit."""
+    try:
+        return rewrite(text)
+    except KeyError as error:
+        raise CalibrationError(f"{vehicle_file}: {error.args[0]}: calibrate rewrites values in place and needs "
+                               f"{_LAYOUT}; nothing was written") from None
+
+
+def _check_round_trip(original, new_text, vehicle_file, fitted, curve_file):
+    """The rewritten file must read as the original with only the fitted values, ``calibrated:`` and
+    ``life.curve_file`` changed: never invalid YAML, never a value lost to a layout the regexes misread."""
+    try:
+        before, after = (parse_yaml(text, vehicle_file, VehicleFileError) for text in (original, new_text))
+    except VehicleFileError as error:
+        raise CalibrationError(f"{vehicle_file}: the rewritten file would not be valid YAML "
+                               f"({'; '.join(error.problems)}); calibrate needs {_LAYOUT}; nothing was written") \
+            from None
+    expected = copy.deepcopy(before)
+    for dotted, value in fitted.items():
+        section, key = dotted.split(".")
+        expected[section][key] = f"{_format(value, dotted):g} {FREE_PARAMETERS[dotted][0]}"
+    expected["calibrated"] = list(fitted)
+    expected["life"]["curve_file"] = _curve_reference(vehicle_file, curve_file)
+    if after != expected:
+        changed = sorted(k for k in set(after) | set(expected) if after.get(k) != expected.get(k))
+        raise CalibrationError(f"{vehicle_file}: rewriting it in place would change {', '.join(map(str, changed))} "
+                               f"beyond the fitted values; calibrate needs {_LAYOUT}; nothing was written")
 
 
 def curve_path(vehicle_file) -> Path:
@@ -291,22 +377,30 @@ def curve_path(vehicle_file) -> Path:
     return vehicle_file.with_name(vehicle_file.stem + ".life-curve.yaml")
 
 
-def point_at_curve(vehicle_file, curve_file) -> None:
-    """Set ``life.curve_file`` of the vehicle file to ``curve_file`` (relative to it, or ``reference``)."""
-    vehicle_file, curve_file = Path(vehicle_file), Path(curve_file).resolve()
+def _curve_reference(vehicle_file, curve_file) -> str:
+    """How the vehicle file names ``curve_file``: ``reference``, or a path relative to the vehicle file."""
+    curve_file = Path(curve_file).resolve()
     if curve_file == REFERENCE_LIFE_CURVE:
-        written = "reference"
-    else:
-        written = Path(os.path.relpath(curve_file, vehicle_file.resolve().parent)).as_posix()
-    text = vehicle_file.read_text(encoding="utf-8")
+        return "reference"
+    return Path(os.path.relpath(curve_file, Path(vehicle_file).resolve().parent)).as_posix()
+
+
+def curve_pointer_text(text, vehicle_file, curve_file) -> str:
+    """``text`` of the vehicle file with ``life.curve_file`` set to ``curve_file`` (see :func:`_curve_reference`).
+
+    Raises
+    ------
+    KeyError
+        No block ``life:`` section.
+    """
+    written = _curve_reference(vehicle_file, curve_file)
     line = re.compile(r"^(  curve_file:[ \t]*)([^#\n]*?)([ \t]*#.*)?$", re.M)
     if line.search(text):
-        text = line.sub(lambda m: f"{m.group(1)}{written}{m.group(3) or ''}", text, count=1)
-    elif re.search(r"^life:[ \t]*(#.*)?$", text, re.M):
-        text = re.sub(r"^(life:[ \t]*(#.*)?\n)", rf"\g<1>  curve_file: {written}\n", text, count=1, flags=re.M)
-    else:
-        raise KeyError(f"life section not found in {vehicle_file}")
-    write_atomically(vehicle_file, lambda tmp: Path(tmp).write_text(text, encoding="utf-8"))
+        return line.sub(lambda m: f"{m.group(1)}{written}{m.group(3) or ''}", text, count=1)
+    if re.search(r"^life:[ \t]*(#.*)?$", text, re.M):
+        return re.sub(r"^(life:[ \t]*(#.*)?\n)", lambda m: f"{m.group(1)}  curve_file: {written}\n", text, count=1,
+                      flags=re.M)
+    raise KeyError("no block `life:` section")
 
 
 LIFE_PROVENANCE = (
@@ -332,10 +426,15 @@ def _format(value_si, path):
     return float(f"{value_si / factor:.{digits}g}")
 
 
-def write_parameters(vehicle_file, values: dict) -> None:
-    """Rewrite the fitted values in the vehicle file in place, keeping its comments and layout."""
-    path = Path(vehicle_file)
-    lines = path.read_text(encoding="utf-8").splitlines(keepends=True)
+def parameters_text(text, vehicle_file, values: dict) -> str:
+    """``text`` of the vehicle file with the fitted values rewritten in place, keeping its comments and layout.
+
+    Raises
+    ------
+    KeyError
+        A fitted value not found as a two-space-indented line of its section.
+    """
+    lines = text.splitlines(keepends=True)
     for dotted, value in values.items():
         section, key = dotted.split(".")
         unit = FREE_PARAMETERS[dotted][0]
@@ -346,13 +445,14 @@ def write_parameters(vehicle_file, values: dict) -> None:
                 continue
             match = re.match(rf"^(  {key}:\s*)(\S+)(\s+\S+)?(\s*#.*)?$", line.rstrip("\n"))
             if in_section and match:
-                comment = "  # calibrated (see " + report_path(path).name + ")"
+                comment = "  # calibrated (see " + report_path(vehicle_file).name + ")"
                 lines[i] = f"{match.group(1)}{_format(value, dotted):g} {unit}{comment}\n"
                 break
         else:
-            raise KeyError(f"{dotted} not found in {path}")
+            raise KeyError(f"{dotted} not found as a line `  {key}: ...` of the section `{section}:`")
     text = "".join(lines)
     listed = "calibrated: [" + ", ".join(values) + "]\n"
-    text = re.sub(r"^calibrated:.*\n", listed, text, flags=re.M) if re.search(r"^calibrated:", text, re.M) \
-        else text.rstrip("\n") + "\n\n# Parameters fitted by `clutchstudy calibrate` (all others: sources or estimates)\n" + listed
-    write_atomically(path, lambda tmp: Path(tmp).write_text(text, encoding="utf-8"))
+    if re.search(r"^calibrated:", text, re.M):
+        return re.sub(r"^calibrated:.*\n", lambda m: listed, text, count=1, flags=re.M)
+    return (text.rstrip("\n") + "\n\n# Parameters fitted by `clutchstudy calibrate` (all others: sources or "
+            "estimates)\n" + listed)

@@ -400,6 +400,7 @@ def _silence_stdout():
 def _run(args) -> int:
     """Run one parsed command; its exceptions become an exit code and one line on stderr."""
     from .book import BookBuildError, BookInputError, BookOutputError
+    from .calibration import CalibrationError
     from .cycle import CycleError
     from .driveoff import LaunchError, UnsoundResult
     from .life import LifeCurveError, LifeCurveRangeError
@@ -410,7 +411,7 @@ def _run(args) -> int:
         args.func(args)
         _flush_stdout()
     except (VehicleFileError, QuantityError, LifeCurveError, LifeCurveRangeError, CycleError, UsageError,
-            OutputError, BookOutputError, BookInputError) as error:
+            OutputError, BookOutputError, BookInputError, CalibrationError) as error:
         return _fail(args, f"invalid input: {error}", EXIT_INVALID)
     except LaunchError as error:
         return _fail(args, f"the vehicle cannot launch: {error}", EXIT_LAUNCH)

@@ -216,21 +216,39 @@ def load_life_curve(path) -> LifeCurve:
 
 
 def write_life_curve(path, power, life, provenance):
-    """Write a life-curve file readable by :func:`load_life_curve`.
+    """Write a life-curve file readable by :func:`load_life_curve` (the text of :func:`life_curve_text`).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file to (over)write.
+    power, life, provenance
+        As :func:`life_curve_text`.
+
+    Raises
+    ------
+    LifeCurveError
+        If the points would not pass :func:`load_life_curve`'s checks.
+    """
+    Path(path).write_text(life_curve_text(power, life, provenance, path), encoding="utf-8")
+
+
+def life_curve_text(power, life, provenance, source="(life curve)"):
+    """The YAML of a life-curve file readable by :func:`load_life_curve`.
 
     Powers are written in W/cm^2 and lives in h, at full precision (so a
     calibrated anchor reads back as the power the model computed).
 
     Parameters
     ----------
-    path : str or os.PathLike
-        The file to (over)write.
     power : array_like
         Mean specific friction powers, W/m^2, strictly increasing.
     life : array_like
         Lives, s, strictly decreasing.
     provenance : str
         Where the points come from.
+    source : str
+        The file it is meant for, named in an error.
 
     Raises
     ------
@@ -240,14 +258,14 @@ def write_life_curve(path, power, life, provenance):
     power_file = np.asarray(power, dtype=float) / _W_PER_M2_PER_W_PER_CM2
     life_file = np.asarray(life, dtype=float) / 3600.0
     points = [[float(p), float(t)] for p, t in zip(power_file, life_file)]
-    _validated_points(points, path)
+    _validated_points(points, source)
     document = {
         "provenance": provenance,
         "power_unit": FILE_POWER_UNIT,
         "life_unit": FILE_LIFE_UNIT,
         "points": points,
     }
-    Path(path).write_text(yaml.safe_dump(document, sort_keys=False, width=88), encoding="utf-8")
+    return yaml.safe_dump(document, sort_keys=False, width=88)
 
 
 def clutch_life(mean_specific_power, curve: LifeCurve, extrapolate=False):

@@ -221,6 +221,17 @@ def read_yaml(path, error_class):
         text = data.decode("utf-8")
     except UnicodeDecodeError as error:
         raise error_class(path, [f"not a text file (UTF-8): byte {error.start} is not text"]) from None
+    return parse_yaml(text, path, error_class)
+
+
+def parse_yaml(text, path, error_class):
+    """The document of the YAML ``text`` of the file ``path``, with :func:`read_yaml`'s refusals.
+
+    Raises
+    ------
+    error_class
+        As ``error_class(path, [message])``.
+    """
     try:
         return _document(text)
     except _Refused as error:
@@ -998,7 +1009,27 @@ def load_vehicle(path):
         inconsistent tables.
     """
     path = Path(path)
-    document = read_yaml(path, VehicleFileError)
+    return _vehicle_from(read_yaml(path, VehicleFileError), path)
+
+
+def load_vehicle_text(text, path):
+    """Validate ``text`` as if it were the content of the vehicle file ``path``, and return the vehicle.
+
+    The file itself is not read: a program that rewrites a vehicle file (``clutchstudy
+    calibrate``) checks what it would write before writing it.  Relative paths in
+    ``text`` (the life curve) are read from ``path``'s folder.
+
+    Raises
+    ------
+    VehicleFileError
+        As :func:`load_vehicle`.
+    """
+    path = Path(path)
+    return _vehicle_from(parse_yaml(text, path, VehicleFileError), path)
+
+
+def _vehicle_from(document, path):
+    """The vehicle of the YAML document of the file ``path`` (see :func:`load_vehicle`)."""
     if not isinstance(document, dict):
         raise VehicleFileError(path, [f"the top level must be a mapping of sections, got {shown(document)}"])
 
