@@ -365,6 +365,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _terminate(signum, frame):
+    # Once only: where the exception cannot propagate (a callback from compiled code swallows it),
+    # a second SIGTERM then ends the process at once.
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
     raise Terminated()
 
 
@@ -397,28 +400,44 @@ def _silence_stdout():
         pass
 
 
-def _run(args) -> int:
-    """Run one parsed command; its exceptions become an exit code and one line on stderr."""
-    from .book import BookBuildError, BookInputError, BookOutputError
-    from .calibration import CalibrationError
-    from .cycle import CycleError
-    from .driveoff import LaunchError, UnsoundResult
-    from .life import LifeCurveError, LifeCurveRangeError
-    from .units import QuantityError
-    from .vehicle import VehicleFileError
+#: The exceptions of expected failures, by module, with their exit code and the start of their message.
+#: A command raises one only from a module it imported, so only imported modules are looked in: a
+#: command that needs neither the book nor scipy's optimiser does not wait for them to load.
+EXPECTED_FAILURES = (
+    ("clutchstudy.vehicle", "VehicleFileError", EXIT_INVALID, "invalid input: "),
+    ("clutchstudy.units", "QuantityError", EXIT_INVALID, "invalid input: "),
+    ("clutchstudy.life", "LifeCurveError", EXIT_INVALID, "invalid input: "),
+    ("clutchstudy.life", "LifeCurveRangeError", EXIT_INVALID, "invalid input: "),
+    ("clutchstudy.cycle", "CycleError", EXIT_INVALID, "invalid input: "),
+    ("clutchstudy.outputs", "OutputError", EXIT_INVALID, "invalid input: "),
+    ("clutchstudy.book", "BookOutputError", EXIT_INVALID, "invalid input: "),
+    ("clutchstudy.book", "BookInputError", EXIT_INVALID, "invalid input: "),
+    ("clutchstudy.calibration", "CalibrationError", EXIT_INVALID, "invalid input: "),
+    ("clutchstudy.driveoff", "LaunchError", EXIT_LAUNCH, "the vehicle cannot launch: "),
+    ("clutchstudy.driveoff", "UnsoundResult", EXIT_LAUNCH, "not sound: "),
+    ("clutchstudy.book", "BookBuildError", EXIT_BUILD, ""),
+)
 
+
+def _expected(error):
+    """(exit code, message prefix) of an expected failure, or None."""
+    for module, name, code, prefix in EXPECTED_FAILURES:
+        if module in sys.modules and isinstance(error, getattr(sys.modules[module], name)):
+            return code, prefix
+    return None
+
+
+def _run(args) -> int:
+    """Run one parsed command; its expected failures become an exit code and one line on stderr."""
     try:
         args.func(args)
         _flush_stdout()
-    except (VehicleFileError, QuantityError, LifeCurveError, LifeCurveRangeError, CycleError, UsageError,
-            OutputError, BookOutputError, BookInputError, CalibrationError) as error:
-        return _fail(args, f"invalid input: {error}", EXIT_INVALID)
-    except LaunchError as error:
-        return _fail(args, f"the vehicle cannot launch: {error}", EXIT_LAUNCH)
-    except UnsoundResult as error:
-        return _fail(args, f"not sound: {error}", EXIT_LAUNCH)
-    except BookBuildError as error:
-        return _fail(args, str(error), EXIT_BUILD)
+    except Exception as error:
+        expected = _expected(error)
+        if expected is None:
+            raise
+        code, prefix = expected
+        return _fail(args, f"{prefix}{error}", code)
     return EXIT_OK
 
 
