@@ -279,6 +279,7 @@ def calibrate(vehicle_file, curve_file=None) -> dict:
     curve_file = Path(curve_file) if curve_file is not None else curve_path(vehicle_file)
     vehicle = load_vehicle(vehicle_file)
     original = vehicle_file.read_text(encoding="utf-8")
+    _rewrite(original, vehicle_file, {p: get_parameter(vehicle, p) for p in FREE_PARAMETERS}, curve_file)  # layout
     targets = paper_targets()
     fitted = _fit_linear(vehicle, targets)
     vehicle = with_parameters(vehicle, fitted)
@@ -289,15 +290,13 @@ def calibrate(vehicle_file, curve_file=None) -> dict:
     th_paths = ["thermal.plate_mass", "thermal.plate_conductance"]
     fitted.update(_fit_block(vehicle, th_paths, _thermal_residuals(targets),
                              [get_parameter(vehicle, p) for p in th_paths]))
-    with_values = _rewritten(original, vehicle_file, lambda text: parameters_text(text, vehicle_file, fitted))
+    with_values, new_text = _rewrite(original, vehicle_file, fitted, curve_file)
     vehicle = load_vehicle_text(with_values, vehicle_file)  # what is written (rounded) is what is reported
     # Life curve: the two §4.2 lives at this model's mean specific friction powers.
     powers = [section42_case(vehicle, interval, assess_life=False).mean_specific_friction_power
               for interval in (60, 15)]
     lives = [targets["life 10 x 60 s [h]"] * 3600.0, targets["life 10 x 15 s [h]"] * 3600.0]
     curve_text = life.life_curve_text(np.array(powers), np.array(lives), LIFE_PROVENANCE, curve_file)
-    new_text = _rewritten(with_values, vehicle_file, lambda text: curve_pointer_text(text, vehicle_file, curve_file))
-    _check_round_trip(original, new_text, vehicle_file, fitted, curve_file)
     with tempfile.TemporaryDirectory(prefix="clutchstudy-calibration-") as staging:
         staged_curve = Path(staging) / "life-curve.yaml"
         staged_curve.write_text(curve_text, encoding="utf-8")
@@ -339,6 +338,23 @@ def _check_residuals(targets):
 #: What a file must look like for calibrate to rewrite it in place.
 _LAYOUT = ("block style with two-space indentation, `life:` as a block holding `curve_file:`, and `calibrated:` "
            "absent or a one-line list, as `clutchstudy new-vehicle` writes")
+
+
+def _rewrite(original, vehicle_file, values, curve_file):
+    """The file's text with ``values`` written in, without and with ``life.curve_file`` at ``curve_file``.
+
+    Checked to read back as the original with only those values changed (:func:`_check_round_trip`);
+    run once with the file's own values before the fit, so that a layout calibrate cannot edit is
+    refused at once.
+
+    Raises
+    ------
+    CalibrationError
+    """
+    with_values = _rewritten(original, vehicle_file, lambda text: parameters_text(text, vehicle_file, values))
+    new_text = _rewritten(with_values, vehicle_file, lambda text: curve_pointer_text(text, vehicle_file, curve_file))
+    _check_round_trip(original, new_text, vehicle_file, values, curve_file)
+    return with_values, new_text
 
 
 def _rewritten(text, vehicle_file, rewrite):

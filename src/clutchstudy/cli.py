@@ -380,14 +380,30 @@ def _check_working_folder():
                          "change to an existing folder") from None
 
 
-def _flush_stdout():
-    """Flush standard output, so that a full disk or a closed pipe is reported here, not at exit."""
-    try:
-        sys.stdout.flush()
-    except (OSError, ValueError) as error:
-        _silence_stdout()
-        raise OutputError(f"cannot write the standard output: {getattr(error, 'strerror', None) or error}") \
-            from None
+class StdoutError(OSError):
+    """Standard output cannot be written: a closed pipe (``| head``), a full disk (exit 2)."""
+
+
+class _CheckedStdout:
+    """Standard output whose write errors are :class:`StdoutError`, told apart from the files a command writes."""
+
+    def __init__(self, stream):
+        self._stream = stream
+
+    def write(self, text):
+        try:
+            return self._stream.write(text)
+        except OSError as error:
+            raise StdoutError(error.errno, error.strerror) from None
+
+    def flush(self):
+        try:
+            self._stream.flush()
+        except OSError as error:
+            raise StdoutError(error.errno, error.strerror) from None
+
+    def __getattr__(self, name):
+        return getattr(self._stream, name)
 
 
 def _silence_stdout():
@@ -431,7 +447,7 @@ def _run(args) -> int:
     """Run one parsed command; its expected failures become an exit code and one line on stderr."""
     try:
         args.func(args)
-        _flush_stdout()
+        sys.stdout.flush()  # a full disk or a closed pipe is reported here, not at exit
     except Exception as error:
         expected = _expected(error)
         if expected is None:
@@ -454,19 +470,21 @@ def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     in_main_thread = threading.current_thread() is threading.main_thread()  # signal handlers live there only
     previous = signal.signal(signal.SIGTERM, _terminate) if in_main_thread else None
+    stdout, sys.stdout = sys.stdout, _CheckedStdout(sys.stdout)
     try:
         _check_working_folder()
         return _run(args)
     except UsageError as error:
         return _fail(args, f"invalid input: {error}", EXIT_INVALID)
-    except BrokenPipeError:
+    except StdoutError as error:
+        sys.stdout = stdout
         _silence_stdout()
-        return _fail(args, "invalid input: cannot write the standard output: the reading end of the pipe "
-                     "was closed", EXIT_INVALID)
+        return _fail(args, f"invalid input: cannot write the standard output: {error.strerror}", EXIT_INVALID)
     except KeyboardInterrupt:
         return _fail(args, "interrupted; outputs left as they were", EXIT_INTERRUPTED)
     except Terminated:
         return _fail(args, "terminated (SIGTERM); outputs left as they were", EXIT_TERMINATED)
     finally:
+        sys.stdout = stdout
         if in_main_thread:
             signal.signal(signal.SIGTERM, previous)

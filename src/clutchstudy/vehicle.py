@@ -67,11 +67,13 @@ class VehicleFileError(ValueError):
     def __init__(self, path, problems):
         self.path = str(path)
         self.problems = list(problems)
-        count = f"{len(self.problems)} problem" + ("s" if len(self.problems) != 1 else "")
+        if len(self.problems) == 1:  # one line, as every other message of the command line
+            super().__init__(f"{self.path}: {self.problems[0]}")
+            return
         listed = self.problems[:MAX_PROBLEMS_SHOWN]
         if len(self.problems) > len(listed):
             listed.append(f"... and {len(self.problems) - len(listed)} more")
-        super().__init__(f"{self.path}: {count}:\n" + "\n".join(f"  - {p}" for p in listed))
+        super().__init__(f"{self.path}: {len(self.problems)} problems:\n" + "\n".join(f"  - {p}" for p in listed))
 
 
 # --------------------------------------------------------------------------- reading YAML safely
@@ -767,6 +769,8 @@ def _read_file(raw, field, key, base):
         found = path.exists()
     except OSError as error:  # e.g. a name too long for the file system
         raise QuantityError(key, raw, field.expected(), f"not a usable path: {error.strerror}") from None
+    except RuntimeError:  # pathlib's word for a symlink loop
+        raise QuantityError(key, raw, field.expected(), "not a usable path: a loop of symbolic links") from None
     if not found:
         raise QuantityError(key, raw, field.expected(), f"file not found: {shown(str(path))}")
     try:
