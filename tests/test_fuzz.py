@@ -23,14 +23,16 @@ import warnings
 from functools import reduce
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 from hypothesis import HealthCheck, configuration, event, given, settings
 from hypothesis import strategies as st
 
 from clutchstudy.checks import format_summary
-from clutchstudy.units import shown
-from clutchstudy.vehicle import SCHEMA, Field, VehicleFileError, load_vehicle
+from clutchstudy.sweep import MAX_MEMBERS, SWEEPABLE, SweepError, parse_axis
+from clutchstudy.units import QuantityError, check_unit_text, parse_quantity, shown
+from clutchstudy.vehicle import SCHEMA, Field, VehicleFileError, load_vehicle, magnitude_envelope
 
 # Hypothesis keeps its caches (of Unicode data, of the constants in the code) out of the checkout.
 HYPOTHESIS_HOME = tempfile.mkdtemp(prefix="clutchstudy-hypothesis-")
@@ -193,6 +195,85 @@ def test_any_structure(tmp_path, key, change, extra):
     result = outcome(tmp_path, text if text is not None else yaml.safe_dump(document, allow_unicode=True), key)
     if change in ("unknown key", "duplicate", "rename", "list section", "nest"):
         assert result == "refused", (key, change)
+
+
+# --------------------------------------------------------------------------- the unit grammar and --vary
+
+#: Pieces of unit texts: real units, operators, exponents (also the nested and huge ones pint would
+#: evaluate for ever), percent, angles, numbers and characters that belong to no unit.
+UNIT_PIECES = ["mm", "m", "km", "kg", "t", "g", "s", "h", "ms", "rpm", "rev", "min", "rad", "deg", "°", "%", "degC",
+               "°C", "K", "W", "N", "J", "Pa", "GPa", "µm", "1", "*", "/", " ", "(", ")", "^", "**", "-", "2", "4",
+               "9", "99", "**9**9**9", "^(-2)", "e5", ".", "_", "x", "\u0000", "\x1b[2J", "%%", "Hz"]
+UNIT_NAMES = [piece for piece in UNIT_PIECES if piece.isalpha() or piece in ("°", "°C", "µm")]
+#: Unit texts: pieces in any order (mostly refused), or a unit, an operator, a unit and an exponent
+#: (often read), so that both ends of the grammar are exercised.
+UNIT_TEXT = st.one_of(
+    st.lists(st.sampled_from(UNIT_PIECES), max_size=14).map("".join),
+    st.builds(lambda a, op, b, e: f"{a}{op}{b}{e}".strip(), st.sampled_from(UNIT_NAMES),
+              st.sampled_from(["*", "/", " ", ""]), st.sampled_from(UNIT_NAMES + ["", "(kg*K)", "1"]),
+              st.sampled_from(["", "^2", "**-1", "^(-2)", "**9**9", "^10"])))
+#: SI units the schema asks for: whether a value of it may carry an angle, and a unit a file writes it in.
+TARGETS = [("m", False, "mm"), ("kg", False, "t"), ("s", False, "h"), ("K", False, "degC"), ("", False, "%"),
+           ("", False, "deg"), ("rad/s", True, "rpm"), ("N*m*s/rad", True, "N*m*s/rad"), ("W/m^2", False, "W/cm^2"),
+           ("J/(kg*K)", False, "J/(kg*K)"), ("kg*m^2", False, "kg*m^2")]
+#: What may follow a unit a file writes: nothing, more units, exponents nested or huge, doubled percent.
+SUFFIXES = ["", "", "*rad", "/rad", "^2", "**9**9**9", "**(2**2**2)", "*s/s", " kg/kg", "%", "^(-1)", "\x1b[0m"]
+GRAMMAR = settings(max_examples=400, deadline=None, derandomize=True, database=None)
+
+
+@GRAMMAR
+@given(number=st.floats(-1e6, 1e6, allow_nan=False), target=st.sampled_from(TARGETS), slope=st.booleans(),
+       data=st.data())
+def test_any_unit_text_is_read_or_refused_at_once(number, target, slope, data):
+    """Whatever the unit text, parse_quantity returns a finite number or a QuantityError; an angle
+    never passes where none belongs (pint would drop it), except as a slope's tangent."""
+    expected, angular, typical = target
+    unit = data.draw(st.one_of(st.builds(lambda suffix: typical + suffix, st.sampled_from(SUFFIXES)), UNIT_TEXT))
+    try:
+        value = parse_quantity(f"{number!r} {unit}", expected, "fuzzed", slope=slope)
+    except QuantityError as error:
+        assert str(error).startswith("fuzzed: got ") and len(str(error)) < LONGEST_PROBLEM, str(error)
+        event("refused")
+        return
+    event("accepted")
+    assert math.isfinite(value)
+    check_unit_text(unit)  # the grammar accepted it, or pint would never have seen it
+    if not angular and re.search(r"rad|deg(?![CF])|°(?![CF])|rev", unit):
+        assert slope and expected == "", (unit, expected, value)
+
+
+VARY_KEYS = list(SWEEPABLE)
+
+
+@st.composite
+def vary_value(draw, key):
+    """START or STOP of an axis of ``key``: its example scaled (often valid), or any number and unit text."""
+    number, _, unit = SCHEMA[key].example.partition(" ")
+    return draw(st.one_of(
+        st.builds(lambda scale: f"{float(number) * scale!r} {unit}".strip(),
+                  st.sampled_from([0.5, 0.9, 1.0, 1.1, 2.0, 1e-4, 1e4, -1.0, 0.0, 1e300])),
+        st.builds(lambda n, u: f"{n!r}{u}", st.floats(-1e308, 1e308), UNIT_TEXT), UNIT_TEXT))
+VARY_COUNT = st.one_of(st.integers(-3, 200_000).map(str), st.integers(1, 50).map(str), st.text(max_size=6),
+                       st.sampled_from(["99999999999999999999999", "1e3", "٣", " 5 "]))
+
+
+@GRAMMAR
+@given(key=st.sampled_from(VARY_KEYS), data=st.data(), count=VARY_COUNT)
+def test_any_vary_axis_is_read_or_refused_at_once(key, data, count):
+    """--vary KEY=START:STOP:N gives values that pass the file's own checks and the plausibility
+    envelope, at most MAX_MEMBERS of them, or a SweepError naming --vary."""
+    start, stop = data.draw(vary_value(key)), data.draw(vary_value(key))
+    try:
+        axis = parse_axis(f"{key}={start}:{stop}:{count}")
+    except SweepError as error:
+        assert str(error).startswith("--vary") and "Traceback" not in str(error), str(error)
+        event("refused")
+        return
+    event("accepted")
+    assert 1 <= axis.values.size <= MAX_MEMBERS and np.all(np.isfinite(axis.values))
+    for value in (axis.values[0], axis.values[-1]):  # the values between lie within every interval check
+        for check in (*SCHEMA[key].checks, *magnitude_envelope(key)):
+            assert check.refs or check.holds(value), (key, value, check.rule)
 
 
 # --------------------------------------------------------------------------- the real command line

@@ -510,7 +510,8 @@ def test_a_deleted_working_folder(start_up, folder, tmp_path):
 
 
 def test_a_relative_cache_home_is_ignored(start_up, folder):
-    outcome = run_fresh(start_up, folder, "check", "v.yaml", env={"XDG_CACHE_HOME": "relative-cache"})
+    outcome = run_fresh(start_up, folder, "check", "v.yaml", env={"XDG_CACHE_HOME": "relative-cache"},
+                        bound=COMPUTE_BOUND)
     assert outcome.code == 0, outcome
     assert not (folder / "relative-cache").exists()
 
@@ -518,7 +519,7 @@ def test_a_relative_cache_home_is_ignored(start_up, folder):
 def test_no_home_at_all(start_up, folder):
     env = {k: v for k, v in os.environ.items() if k not in ("HOME", "XDG_CACHE_HOME", "NUMBA_CACHE_DIR")}
     done = subprocess.run([sys.executable, "-m", "clutchstudy", "check", "v.yaml"], cwd=folder, env=env,
-                          capture_output=True, text=True, timeout=HANG_BOUND + 2 * start_up)
+                          capture_output=True, text=True, timeout=COMPUTE_BOUND)  # may compile the kernels
     assert done.returncode == 0 and "Traceback" not in done.stderr, done.stderr
 
 
