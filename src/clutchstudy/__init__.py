@@ -78,8 +78,9 @@ def _use_numba_cache_dir() -> bool:
     else a directory in the temporary folder: a read-only install with a
     read-only or missing home would otherwise fail at import ("no locator
     available"), numba's own fallback beside the source being read-only too.
-    Without any, every process compiles the kernels afresh (about 20 s on a
-    2-core machine) instead of loading them (under 1 s).
+    Without any, every process compiles the kernels afresh: a drive-off from
+    the command line took 35 s of processor time instead of 3 s (2-core
+    machine, 2026-12-17).
     """
     candidates = [Path(os.environ["NUMBA_CACHE_DIR"])] if os.environ.get("NUMBA_CACHE_DIR") else []
     try:
