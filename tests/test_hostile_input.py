@@ -232,17 +232,15 @@ def test_an_existing_private_output_keeps_its_permissions(forks, folder):
 
 # --------------------------------------------------------------------------- 2. units
 
-@pytest.mark.parametrize("line, value, fragment", [
+#: Units that would hang pint or pass as plain numbers: (line, its replacement, what the message says).
+UNIT_CASES = [
     (r"^  outer_radius:.*$", "  outer_radius: 215 mm**9**9**9", "exponent"),
     (r"^  outer_radius:.*$", "  outer_radius: 215 mm**(2**2**2**2**2)", "exponent"),
     (r"^  mass:.*$", "  mass: 51.9 t*rad", "angle"),
     (r"^  friction_coefficient:.*$", "  friction_coefficient: 17 deg", "angle"),
     (r"^  grade:.*$", "  grade: 1200 %%", "'%' is a unit only on its own"),
     (r"^  outer_radius:.*$", "  outer_radius: 215 m^-99", "exponent"),
-])
-def test_units_that_cannot_hang_or_pass_as_plain_numbers(forks, folder, line, value, fragment):
-    edit(folder, line, value)
-    replay(forks, folder, ["check", "v.yaml"], 2, fragment)
+]
 
 
 def test_a_life_unit_that_would_hang(forks, folder):
@@ -385,15 +383,19 @@ def test_sweep_bounds(forks, folder, vary, fragment):
     replay(forks, folder, argv, 2, fragment)
 
 
-@pytest.mark.parametrize("line, value, fragment", [
+#: Values beyond the file's bounds, as :data:`UNIT_CASES`.
+BOUND_CASES = [
     (r"^  driven_axles:.*$", "  driven_axles: 100000", "between 1 and 4"),
     (r"^  faces:.*$", "  faces: " + "9" * 401, "between 1 and 8"),
     (r"^  driven_wheels:.*$", "  driven_wheels: 010", "YAML 1.1"),
     (r"^  faces:.*$", "  faces: 1:00", "YAML 1.1"),
     (r"^  inner_radius:.*$", "  inner_radius: 214.9999 mm", "a facing at least 10% of the outer radius"),
     (r"^calibrated:.*$", "calibrated: [sources, name]", "no such number"),
-])
-def test_file_bounds(forks, folder, line, value, fragment):
+]
+
+
+@pytest.mark.parametrize("line, value, fragment", UNIT_CASES + BOUND_CASES)
+def test_file_values_refused(forks, folder, line, value, fragment):
     edit(folder, line, value)
     replay(forks, folder, ["check", "v.yaml"], 2, fragment)
 
@@ -451,44 +453,33 @@ def test_standard_output_on_a_full_disk(start_up, folder):
     refused(Outcome(done.returncode, "", done.stderr, 0), 2, "No space left on device")
 
 
-@pytest.mark.parametrize("delay", [0.2, 1.0, 2.5])
-def test_ctrl_c_at_any_moment(start_up, folder, delay):
-    """Ctrl-C while the interpreter starts, while the model loads, while it runs."""
+@pytest.mark.parametrize("signum, delay, code, message", [
+    (signal.SIGINT, 0.2, 130, "interrupted"),  # while the interpreter starts
+    (signal.SIGINT, 1.0, 130, "interrupted"),  # while numpy and numba load
+    (signal.SIGINT, 2.5, 130, "interrupted"),  # while the model loads or runs
+    (signal.SIGTERM, 1.0, 143, "terminated"),
+    (signal.SIGTERM, 3.0, 143, "terminated"),
+])
+def test_signals_at_any_moment(start_up, folder, signum, delay, code, message):
+    """Ctrl-C or SIGTERM during a sweep that writes a CSV: the promised code, no traceback, no
+    temporary file (.out.csv.*.tmp) and no output left."""
     before = snapshot(folder)
     process = subprocess.Popen([sys.executable, "-m", "clutchstudy", *SWEEP[:4], "vehicle.mass=10t:60t:300",
                                 "--csv", "out.csv"], cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     time.sleep(delay)
-    process.send_signal(signal.SIGINT)
+    process.send_signal(signum)
     try:
         _, err = process.communicate(timeout=HANG_BOUND + 2 * start_up)
     except subprocess.TimeoutExpired:
         process.kill()
-        pytest.fail("Ctrl-C: a hang")
+        pytest.fail(f"signal {signum}: a hang")
     err = err.decode()
     assert "Traceback" not in err, err
-    # before Python has installed its handler the signal ends the interpreter itself
-    assert process.returncode in (130, -signal.SIGINT), (process.returncode, err)
-    if process.returncode == 130:
-        refused(Outcome(130, "", err, 0), 130, "interrupted")
+    # before Python has installed its handlers the signal ends the interpreter itself
+    assert process.returncode in (code, -signum), (process.returncode, err)
+    if process.returncode == code:
+        refused(Outcome(code, "", err, 0), code, message)
     assert snapshot(folder) == before
-
-
-@pytest.mark.parametrize("delay", [1.0, 3.0])
-def test_sigterm_leaves_no_temporary_file(start_up, folder, delay):
-    before = snapshot(folder)
-    process = subprocess.Popen([sys.executable, "-m", "clutchstudy", *SWEEP[:4], "vehicle.mass=10t:60t:300",
-                                "--csv", "out.csv"], cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    time.sleep(delay)
-    process.send_signal(signal.SIGTERM)
-    try:
-        _, err = process.communicate(timeout=HANG_BOUND + 2 * start_up)
-    except subprocess.TimeoutExpired:
-        process.kill()
-        pytest.fail("SIGTERM: a hang")
-    err = err.decode()
-    assert "Traceback" not in err, err
-    assert process.returncode in (143, -signal.SIGTERM), (process.returncode, err)
-    assert snapshot(folder) == before  # no .out.csv.*.tmp, no out.csv
 
 
 @pytest.mark.parametrize("encoding, argv", [("latin-1", ["table1", "--vehicle", "v.yaml"]),
