@@ -188,12 +188,12 @@ def cmd_table1(args):
 
 def cmd_calibrate(args):
     from .calibration import calibrate, curve_path, report_path
-    curve = args.out or curve_path(args.vehicle)
+    curve, curve_label = (args.out, "--out") if args.out else (curve_path(args.vehicle), "the fitted life curve")
     # The vehicle file is rewritten in place: it must be a writable regular file in a writable folder.
     check_output(args.vehicle, "--vehicle")
-    check_output(curve, "--out", [args.vehicle])
+    check_output(curve, curve_label, [args.vehicle])
     check_output(report_path(args.vehicle), "the calibration report", [args.vehicle])
-    check_distinct({"--vehicle": args.vehicle, "--out": curve, "the calibration report": report_path(args.vehicle)})
+    check_distinct({"--vehicle": args.vehicle, curve_label: curve, "the calibration report": report_path(args.vehicle)})
     report = calibrate(args.vehicle, args.out)
     for name, target in report["targets"].items():
         print(f"{name:>46}: paper {target['paper']:.6g}, model {target['model']:.6g} "
