@@ -137,7 +137,7 @@ def _variant(tmp_path, name, old, new, source=REFERENCE):
 def test_book_for_a_truck_that_cannot_launch_stops_with_one_message(tmp_path):
     steep = _variant(tmp_path, "steep.yaml", "grade: 12 %", "grade: 45 %")
     out = run("book", "--vehicle", steep, "--out", tmp_path / "site")
-    assert out.returncode == 1
+    assert out.returncode == 3  # cannot launch, as the README promises
     assert "steep.yaml" in out.stderr and "driveoff.ipynb" in out.stderr and "cannot launch" in out.stderr
     assert "Traceback" not in out.stderr
     assert not (tmp_path / "site").exists()
@@ -148,7 +148,7 @@ def test_book_beyond_the_life_curve_stops_with_one_message(tmp_path):
     medium = REPO / "data" / "vehicles" / "medium-truck.yaml"
     strict = _variant(tmp_path, "strict.yaml", "extrapolate: true", "extrapolate: false", source=medium)
     out = run("book", "--vehicle", strict, "--out", tmp_path / "site")
-    assert out.returncode == 1
+    assert out.returncode == 2  # the vehicle file asks for no extrapolation: invalid input for the book
     assert "strict.yaml" in out.stderr and "life.ipynb" in out.stderr and "W/cm^2" in out.stderr
     assert "Traceback" not in out.stderr
 
@@ -156,5 +156,5 @@ def test_book_beyond_the_life_curve_stops_with_one_message(tmp_path):
 def test_book_with_an_invalid_file_stops_before_running(tmp_path):
     bad = _variant(tmp_path, "bad.yaml", "faces: 2", "faces: two")
     out = run("book", "--vehicle", bad, "--out", tmp_path / "site")
-    assert out.returncode == 1
+    assert out.returncode == 2  # invalid input, as the README promises
     assert "bad.yaml" in out.stderr and "clutch.faces" in out.stderr and "Traceback" not in out.stderr

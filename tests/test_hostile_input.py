@@ -453,19 +453,37 @@ def test_standard_output_on_a_full_disk(start_up, folder):
     refused(Outcome(done.returncode, "", done.stderr, 0), 2, "No space left on device")
 
 
-@pytest.mark.parametrize("signum, delay, code, message", [
-    (signal.SIGINT, 0.2, 130, "interrupted"),  # while the interpreter starts
-    (signal.SIGINT, 1.0, 130, "interrupted"),  # while numpy and numba load
-    (signal.SIGINT, 2.5, 130, "interrupted"),  # while the model loads or runs
-    (signal.SIGTERM, 1.0, 143, "terminated"),
-    (signal.SIGTERM, 3.0, 143, "terminated"),
+def _wait_for_library(process, name, bound):
+    """Wait until ``process`` has loaded the shared library ``name`` (seen in /proc/PID/maps)."""
+    deadline = time.monotonic() + bound
+    while time.monotonic() < deadline and process.poll() is None:
+        try:
+            if name in Path(f"/proc/{process.pid}/maps").read_text():
+                return
+        except OSError:
+            pass
+        time.sleep(0.005)
+    pytest.fail(f"the command never loaded {name}")
+
+
+@pytest.mark.skipif(not Path("/proc/self/maps").exists(), reason="needs /proc to see what a process has loaded")
+@pytest.mark.parametrize("signum, library, delay, code, message", [
+    (signal.SIGINT, "_multiarray_umath", 0.0, 130, "interrupted"),  # while numpy loads, before any command
+    (signal.SIGINT, "llvmlite", 0.0, 130, "interrupted"),  # while numba loads
+    (signal.SIGINT, "llvmlite", 2.0, 130, "interrupted"),  # while the model loads or runs
+    (signal.SIGTERM, "_multiarray_umath", 0.0, 143, "terminated"),
+    (signal.SIGTERM, "llvmlite", 2.0, 143, "terminated"),
 ])
-def test_signals_at_any_moment(start_up, folder, signum, delay, code, message):
-    """Ctrl-C or SIGTERM during a sweep that writes a CSV: the promised code, no traceback, no
-    temporary file (.out.csv.*.tmp) and no output left."""
+def test_signals_at_any_moment(start_up, folder, signum, library, delay, code, message):
+    """Ctrl-C or SIGTERM during a sweep that writes a CSV, from the moment the package loads numpy:
+    the promised code, one message, no temporary file (.out.csv.*.tmp) and no output left.
+
+    (Before Python runs the package at all, the interpreter's own start-up is the interpreter's.)
+    """
     before = snapshot(folder)
     process = subprocess.Popen([sys.executable, "-m", "clutchstudy", *SWEEP[:4], "vehicle.mass=10t:60t:300",
                                 "--csv", "out.csv"], cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    _wait_for_library(process, library, COMPUTE_BOUND)
     time.sleep(delay)
     process.send_signal(signum)
     try:
@@ -473,12 +491,7 @@ def test_signals_at_any_moment(start_up, folder, signum, delay, code, message):
     except subprocess.TimeoutExpired:
         process.kill()
         pytest.fail(f"signal {signum}: a hang")
-    err = err.decode()
-    assert "Traceback" not in err, err
-    # before Python has installed its handlers the signal ends the interpreter itself
-    assert process.returncode in (code, -signum), (process.returncode, err)
-    if process.returncode == code:
-        refused(Outcome(code, "", err, 0), code, message)
+    refused(Outcome(process.returncode, "", err.decode(), 0), code, message)
     assert snapshot(folder) == before
 
 

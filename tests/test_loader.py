@@ -193,13 +193,22 @@ def test_duplicate_key_on_one_line_is_refused(tmp_path):
 
 
 @pytest.mark.parametrize("text", [
-    "a: 1\nb: [1, -2, 0, 1.5, -0.25, 1.0e+3, 1e3, 012, 0x1f, +5, 1_000, .5, 1:30, yes, ~, '7', \"8\", !!str 9]\n"
+    "a: 1\nb: [1, -2, 0, 1.5, -0.25, 1.0e+3, 1e3, +5, .5, yes, ~, '7', \"8\", !!str 9, '012', \"1:30\"]\n"
     "c: {x: 2.0, y: null, z: true}\nd: 2002-12-14\ne: !!float 3\n",
 ])
 def test_documents_read_as_the_safe_loader_reads_them(tmp_path, text):
     path = tmp_path / "same.yaml"
     path.write_text(text, encoding="utf-8")
     assert read_yaml(path, VehicleFileError) == yaml.safe_load(text)
+
+
+@pytest.mark.parametrize("number", ["012", "0x1f", "0b11", "1_000", "1:30", "-1:30.5", "00"])
+def test_yaml_11_number_forms_are_refused(tmp_path, number):
+    """YAML 1.1 reads 012 as 10 and 1:30 as 90, YAML 1.2 and a reader otherwise: neither is guessed."""
+    path = tmp_path / "forms.yaml"
+    path.write_text(f"a: 1\nb: [1, {number}]\n", encoding="utf-8")
+    with pytest.raises(VehicleFileError, match=rf"line 2: '{re.escape(number)}' is a YAML 1.1"):
+        read_yaml(path, VehicleFileError)
 
 
 def test_duplicate_section_is_refused(tmp_path):
