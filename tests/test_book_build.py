@@ -11,7 +11,7 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from clutchstudy.vehicle import load_vehicle
+from clutchstudy.vehicle import VehicleFileError, load_vehicle
 
 from clutchstudy import book, paperdata
 from clutchstudy.book import (NOTEBOOKS, REFERENCE_VEHICLE, REPO_ROOT, BookBuildError,
