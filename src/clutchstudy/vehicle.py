@@ -67,11 +67,13 @@ class VehicleFileError(ValueError):
     def __init__(self, path, problems):
         self.path = str(path)
         self.problems = list(problems)
-        count = f"{len(self.problems)} problem" + ("s" if len(self.problems) != 1 else "")
+        if len(self.problems) == 1:  # one line, as every other message of the command line
+            super().__init__(f"{self.path}: {self.problems[0]}")
+            return
         listed = self.problems[:MAX_PROBLEMS_SHOWN]
         if len(self.problems) > len(listed):
             listed.append(f"... and {len(self.problems) - len(listed)} more")
-        super().__init__(f"{self.path}: {count}:\n" + "\n".join(f"  - {p}" for p in listed))
+        super().__init__(f"{self.path}: {len(self.problems)} problems:\n" + "\n".join(f"  - {p}" for p in listed))
 
 
 # --------------------------------------------------------------------------- reading YAML safely
@@ -91,6 +93,9 @@ _BASE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 _PLAIN_INT = re.compile(r"-?(?:0|[1-9][0-9]*)")
 _PLAIN_FLOAT = re.compile(r"-?[0-9]+\.[0-9]*(?:[eE][-+][0-9]+)?")
 _STANDARD_COLLECTION_TAGS = (None, "tag:yaml.org,2002:map", "tag:yaml.org,2002:seq")
+_NUMBER_TAGS = ("tag:yaml.org,2002:int", "tag:yaml.org,2002:float")
+#: YAML 1.1 number forms that YAML 1.2 (and a reader) take differently: 010 is 8, 1:00 is 60.
+_AMBIGUOUS_NUMBER = re.compile(r"[-+]?(?:0[0-9_]+|0[xXbB].*|.*:.*|.*_.*)")
 
 
 class _Refused(Exception):
@@ -109,6 +114,10 @@ def _scalar(loader, event):
         if _PLAIN_FLOAT.fullmatch(event.value):
             return float(event.value)
     tag = event.tag if event.tag not in (None, "!") else loader.resolve(yaml.ScalarNode, event.value, event.implicit)
+    if not event.style and tag in _NUMBER_TAGS and _AMBIGUOUS_NUMBER.fullmatch(event.value):
+        raise _Refused(f"line {_line(event)}: {shown(event.value)} is a YAML 1.1 octal, hexadecimal, binary, "
+                       "sexagesimal or underscored number (010 reads as 8, 1:00 as 60); write it in plain "
+                       "decimals, or quote it")
     node = yaml.ScalarNode(tag, event.value, event.start_mark, event.end_mark, event.style)
     return loader.construct_object(node, deep=True)
 
@@ -214,6 +223,17 @@ def read_yaml(path, error_class):
         text = data.decode("utf-8")
     except UnicodeDecodeError as error:
         raise error_class(path, [f"not a text file (UTF-8): byte {error.start} is not text"]) from None
+    return parse_yaml(text, path, error_class)
+
+
+def parse_yaml(text, path, error_class):
+    """The document of the YAML ``text`` of the file ``path``, with :func:`read_yaml`'s refusals.
+
+    Raises
+    ------
+    error_class
+        As ``error_class(path, [message])``.
+    """
     try:
         return _document(text)
     except _Refused as error:
@@ -289,6 +309,17 @@ def less_than(ref):
     return Check("less than {0}", lambda v, r: v < r, (ref,))
 
 
+#: Narrowest facing, as a share of the outer radius: a real one is 30-45 % of it, and a sliver of
+#: facing would concentrate a drive-off's energy into millions of J/cm^2.
+FACING_WIDTH = 0.1
+
+
+def narrower_than(ref, share):
+    """The value (an inner radius) leaves a ring at least ``share`` of ``ref`` (the outer radius) wide."""
+    return Check(f"at most {1 - share:g} x {{0}} (a facing at least {share:.0%} of the outer radius wide)",
+                 lambda v, r: v <= (1.0 - share) * r, (ref,))
+
+
 def at_most(ref):
     return Check("at most {0}", lambda v, r: v <= r, (ref,))
 
@@ -356,6 +387,8 @@ class Field:
         Dotted key whose value an absent optional field takes.
     default : object
         Value of an absent optional field without ``default_from``.
+    slope : bool
+        A slope (rise over run): an angle such as ``7 deg`` is read as its tangent.
     """
 
     kind: str
@@ -367,6 +400,7 @@ class Field:
     checks: tuple[Check, ...] = ()
     default_from: str | None = None
     default: object = None
+    slope: bool = False
 
     @property
     def optional(self):
@@ -384,7 +418,7 @@ class Field:
             "text": f"text (e.g. {self.example!r})",
             "flag": "true or false",
             "file": f"a file path relative to the vehicle file, or 'reference' (e.g. {self.example!r})",
-            "paths": "a list of dotted keys of this file (e.g. [driver.launch_speed])",
+            "paths": "a list of dotted keys of numbers of this file (e.g. [driver.launch_speed])",
             "sources": ("a mapping of dotted keys to {status: one of " + ", ".join(SOURCE_STATUSES)
                         + ", cite: bibliography key, note: text} (e.g. " + self.example + ")"),
         }[self.kind]
@@ -500,10 +534,10 @@ SCHEMA: dict[str, Section | Field] = {
     "clutch.inner_radius": Field(
         "quantity", "m", "inner radius R_i of the friction facings", "120 mm",
         "0.55-0.7 x R_o", "clutch catalogue or facing drawing",
-        (NON_NEGATIVE, less_than("clutch.outer_radius"))),
+        (NON_NEGATIVE, less_than("clutch.outer_radius"), narrower_than("clutch.outer_radius", FACING_WIDTH))),
     "clutch.faces": Field(
         "integer", "", "number of friction faces N", "2", "2 (single disc) or 4 (twin disc)",
-        "clutch type", (POSITIVE,)),
+        "clutch type", (POSITIVE, between(1, 8, ""))),
     "clutch.mean_radius_model": Field(
         "text", "", "effective friction radius of Eq. 3: uniform_pressure (new facings) or "
         "uniform_wear (worn-in facings)", "uniform_pressure", "uniform_pressure",
@@ -561,7 +595,7 @@ SCHEMA: dict[str, Section | Field] = {
     "driveline.driven_wheels": Field(
         "integer", "", "wheels whose inertia sits at the drive-shaft ends", "8",
         "2 (single tyres) or 4 (twin tyres) per drive axle", "vehicle specification",
-        (POSITIVE,)),
+        (POSITIVE, between(2, 16, ""))),
     **_shaft("driveline.propeller_shaft", "propeller shaft, gearbox to final drive",
              "120 mm", "110 mm", "1.8 m", "1500 N*m*s/rad"),
     **_shaft("driveline.drive_shaft_left", "left drive (half) shaft",
@@ -570,7 +604,7 @@ SCHEMA: dict[str, Section | Field] = {
              "60 mm", "0 mm", "0.95 m", "3000 N*m*s/rad"),
     "driveline.driven_axles": Field(
         "integer", "", "driven axles, each with a left and a right drive shaft as above", "2",
-        "1 (4x2) or 2 (6x4 tandem)", "vehicle specification", (POSITIVE,)),
+        "1 (4x2) or 2 (6x4 tandem)", "vehicle specification", (POSITIVE, between(1, 4, ""))),
     "driveline.allowable_shear_stress": Field(
         "quantity", "Pa", "torsional shear stress a drive shaft may carry in a launch", "700 MPa",
         "500-900 MPa for induction-hardened axle shafts", "shaft supplier; materials handbook",
@@ -600,8 +634,8 @@ SCHEMA: dict[str, Section | Field] = {
 
     "road": Section(cls=Road),
     "road.grade": Field(
-        "number", "", "road grade, rise over run", "12 %", "0-25 %",
-        "test-track data or road survey", (GRADE,)),
+        "number", "", "road grade, rise over run (an angle such as 7 deg is read as its tangent)", "12 %",
+        "0-25 %", "test-track data or road survey", (GRADE,), slope=True),
     "road.surface_coefficient": Field(
         "number", "", "road-surface factor C_h of the rolling resistance (Eq. 18)", "1.0",
         "1.0 smooth concrete, 1.2 worn concrete or cold blacktop, 1.5 hot blacktop",
@@ -735,6 +769,8 @@ def _read_file(raw, field, key, base):
         found = path.exists()
     except OSError as error:  # e.g. a name too long for the file system
         raise QuantityError(key, raw, field.expected(), f"not a usable path: {error.strerror}") from None
+    except RuntimeError:  # pathlib's word for a symlink loop
+        raise QuantityError(key, raw, field.expected(), "not a usable path: a loop of symbolic links") from None
     if not found:
         raise QuantityError(key, raw, field.expected(), f"file not found: {shown(str(path))}")
     try:
@@ -750,12 +786,12 @@ def _read_file(raw, field, key, base):
 def _read_paths(raw, field, key):
     if not isinstance(raw, list) or not all(isinstance(item, str) for item in raw):
         raise QuantityError(key, raw, field.expected(), "not a list of dotted keys")
-    values = [k for k, e in SCHEMA.items() if isinstance(e, Field) and e.kind != "paths"]
+    values = [k for k, e in SCHEMA.items() if isinstance(e, Field) and e.kind in ("quantity", "number")]
     unknown = [item for item in raw if item not in values]
     if unknown:
         hints = "; ".join(f"{shown(item)}{_suggest(item, values)}" for item in unknown[:3])
         hints += f" and {len(unknown) - 3} more" if len(unknown) > 3 else ""
-        raise QuantityError(key, raw, field.expected(), f"no such value: {hints}")
+        raise QuantityError(key, raw, field.expected(), f"no such number of the file: {hints}")
     return tuple(raw)
 
 
@@ -783,7 +819,7 @@ def _read_sources(raw, field, key):
 def _read(raw, field, key, base):
     """SI value of one field, or raise QuantityError."""
     if field.kind in ("quantity", "number"):
-        return parse_quantity(raw, field.unit, key, field.example)
+        return parse_quantity(raw, field.unit, key, field.example, slope=field.slope)
     if field.kind == "table":
         return _read_table(raw, field, key)
     if field.kind == "file":
@@ -977,7 +1013,27 @@ def load_vehicle(path):
         inconsistent tables.
     """
     path = Path(path)
-    document = read_yaml(path, VehicleFileError)
+    return _vehicle_from(read_yaml(path, VehicleFileError), path)
+
+
+def load_vehicle_text(text, path):
+    """Validate ``text`` as if it were the content of the vehicle file ``path``, and return the vehicle.
+
+    The file itself is not read: a program that rewrites a vehicle file (``clutchstudy
+    calibrate``) checks what it would write before writing it.  Relative paths in
+    ``text`` (the life curve) are read from ``path``'s folder.
+
+    Raises
+    ------
+    VehicleFileError
+        As :func:`load_vehicle`.
+    """
+    path = Path(path)
+    return _vehicle_from(parse_yaml(text, path, VehicleFileError), path)
+
+
+def _vehicle_from(document, path):
+    """The vehicle of the YAML document of the file ``path`` (see :func:`load_vehicle`)."""
     if not isinstance(document, dict):
         raise VehicleFileError(path, [f"the top level must be a mapping of sections, got {shown(document)}"])
 
