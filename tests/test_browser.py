@@ -11,10 +11,15 @@ report (images, math, fetched resources, errors) into a ``<pre>`` element.
 DOM, from which the test reads the report.  Chromium's own console log
 (``--enable-logging=stderr``) is checked as a second witness, and DNS is
 disabled (``--host-resolver-rules``) so that any remote request would fail
-and be reported.  The window is 1280 px wide, and the probe measures horizontal
+and be reported.  The probe measures horizontal
 overflow: the page scrolling sideways, any element of the article reaching
-past the window's right edge, and any element of the article that scrolls
-sideways inside itself (a clipped table or a long code line).  Every page of
+past the window's right edge (unless inside a box that scrolls), and any
+element of the article that scrolls sideways inside itself other than a
+table's own box.  It also finds words and numbers of tables split across
+lines, and reads each figure's alt text, link and shown size; the test
+computes its smallest text on screen from the size the PNG records
+(:mod:`clutchstudy.figures`) and sets it against the body's small print.
+Every page is opened 1280 px and 390 px wide.  Every page of
 the reference book and of another vehicle's book (``conftest.user_vehicle_book``)
 is opened.  Screenshots of the unmodified pages go to ``_build/screenshots/``.
 """
@@ -40,8 +45,12 @@ EXPECTED = {
     "book/reference_truck.html": (1, 1),
 }
 
-#: Window width at which nothing may overflow, px.
-WIDTH = 1280
+#: Window widths at which every page is opened, px: a laptop and a phone.
+WIDTHS = (1280, 390)
+
+#: At this width a figure's text must be as large as the body's small print in the column;
+#: narrower (a phone), where a figure is shown at half its size, at its full size, one tap away.
+COLUMN_TEXT_WIDTH = 1280
 
 
 def book_pages():
@@ -92,6 +101,14 @@ PROBE = """<script>
     return el.tagName.toLowerCase() + (el.className && el.className.baseVal === undefined && el.className ?
       "." + String(el.className).split(" ").join(".") : "") + ' "' + text + '"';
   }
+  function clipped(el) {
+    // inside a box that scrolls or clips sideways: its own overflow is that box's business
+    for (var up = el.parentElement; up && up !== document.body; up = up.parentElement) {
+      var x = getComputedStyle(up).overflowX;
+      if (x === "auto" || x === "scroll" || x === "hidden") { return true; }
+    }
+    return false;
+  }
   function overflowing() {
     var width = document.documentElement.clientWidth, found = [];
     if (document.documentElement.scrollWidth > width + 1) {
@@ -100,13 +117,45 @@ PROBE = """<script>
     var article = document.querySelector("article") || document.body;
     Array.prototype.forEach.call(article.querySelectorAll("*"), function (el) {
       var box = el.getBoundingClientRect(), style = getComputedStyle(el);
-      if (box.width > 0 && box.right > width + 1) {
+      var scrolls = (style.overflowX === "auto" || style.overflowX === "scroll") && el.scrollWidth > el.clientWidth + 1;
+      if (box.width > 0 && box.right > width + 1 && !clipped(el)) {
         found.push("past the right edge by " + Math.round(box.right - width) + " px: " + describe(el));
-      } else if ((style.overflowX === "auto" || style.overflowX === "scroll") && el.scrollWidth > el.clientWidth + 1) {
+      } else if (scrolls && !el.classList.contains("pst-scrollable-table-container")) {
+        // only a table's own box may scroll sideways
         found.push("scrolls sideways by " + (el.scrollWidth - el.clientWidth) + " px: " + describe(el));
       }
     });
     return found.slice(0, 10);
+  }
+  function splitWords() {
+    // a word or number of a table broken across two lines (a break after -, / or a
+    // zero-width space is a break point, not a split)
+    var found = [];
+    Array.prototype.forEach.call(document.querySelectorAll("article table"), function (table) {
+      var walker = document.createTreeWalker(table, NodeFilter.SHOW_TEXT), node;
+      while ((node = walker.nextNode())) {
+        var text = node.textContent, top = null, start = 0;
+        for (var i = 0; i < text.length; i++) {
+          if (/[\s\u200b]/.test(text[i])) { top = null; start = i + 1; continue; }
+          var range = document.createRange();
+          range.setStart(node, i);
+          range.setEnd(node, i + 1);
+          var rects = range.getClientRects();
+          if (!rects.length) { continue; }
+          var y = rects[0].top;
+          if (top !== null && Math.abs(y - top) > 2 && !/[-\/]/.test(text[i - 1])) {
+            var end = text.slice(i).search(/[\s\u200b]/);
+            found.push(text.slice(start, end < 0 ? text.length : i + end));
+          }
+          top = y;
+        }
+      }
+    });
+    return found.slice(0, 10);
+  }
+  function smallPrint() {
+    var note = document.querySelector("div.figure-data p");
+    return note ? parseFloat(getComputedStyle(note).fontSize) : 0.85 * parseFloat(getComputedStyle(document.body).fontSize);
   }
   function report() {
     var all = function (selector) {
@@ -114,8 +163,14 @@ PROBE = """<script>
     };
     var result = {
       images: all("img").map(function (img) {
-        return {src: img.currentSrc || img.src, loaded: img.complete && img.naturalWidth > 0};
+        var link = img.closest("a");
+        return {src: img.currentSrc || img.src, loaded: img.complete && img.naturalWidth > 0,
+                alt: img.getAttribute("alt") || "", shown: img.getBoundingClientRect().width,
+                natural: img.naturalWidth, inArticle: !!img.closest("article"),
+                link: link ? link.href : null};
       }),
+      splitWords: splitWords(),
+      smallPrint: smallPrint(),
       mathElements: all(".math").length,
       unrenderedMath: all(".math").filter(function (el) {
         return !el.querySelector("mjx-container");
@@ -174,13 +229,13 @@ def profile(tmp_path_factory):
     return tmp_path_factory.mktemp("chromium-profile")
 
 
-def probe_page(page, profile):
-    """Open a probe copy of ``page`` and return its report and Chromium's console lines."""
+def probe_page(page, profile, width=COLUMN_TEXT_WIDTH):
+    """Open a probe copy of ``page`` in a window ``width`` px wide; return its report and Chromium's console lines."""
     html = page.read_text()
     probe_copy = page.with_name(page.stem + ".probe.html")
     probe_copy.write_text(html.replace("<head>", "<head>" + PROBE, 1))
     try:
-        dom, log = chromium("--dump-dom", f"--window-size={WIDTH},900", probe_copy.as_uri(), profile=profile)
+        dom, log = chromium("--dump-dom", f"--window-size={width},900", probe_copy.as_uri(), profile=profile)
     finally:
         probe_copy.unlink()
     found = re.search(r'<pre id="probe-result"[^>]*>(.*?)</pre>', dom, re.S)
@@ -189,12 +244,53 @@ def probe_page(page, profile):
     return json.loads(unescape(found.group(1))), console
 
 
-@pytest.mark.parametrize("path", PAGES)
-def test_page_renders_offline_without_overflow(browser, built_book, profile, path):
-    min_images, min_math = EXPECTED.get(path, (0, 0))
-    report, console = probe_page(built_book / path, profile)
+def figure_text(image, small_print, width):
+    """Problems of one figure of a page: its alt text, its link, its text size and its legends.
 
-    assert report["overflow"] == [], f"{path} overflows at {WIDTH} px"
+    The PNG records its smallest plot text in its own pixels and what its
+    legends cover (:mod:`clutchstudy.figures`); shown at ``image["shown"]`` of
+    its ``image["natural"]`` px, the text is that much smaller on screen.
+    """
+    from urllib.parse import unquote, urlsplit
+
+    from PIL import Image
+
+    from clutchstudy.figures import COVERED_KEY, SMALLEST_TEXT_KEY
+
+    name = image["src"].rsplit("/", 1)[-1]
+    problems = []
+    if not image["alt"].strip() or name in image["alt"] or ".png" in image["alt"]:
+        problems.append(f"{name}: alt text {image['alt']!r} does not say what the figure shows")
+    if not image["link"] or image["link"].rsplit("/", 1)[-1] != name:
+        problems.append(f"{name}: not linked to itself at full size")
+    info = Image.open(unquote(urlsplit(image["src"]).path)).info
+    if info.get(COVERED_KEY, "0") != "0":
+        problems.append(f"{name}: a legend covers {info[COVERED_KEY]} plotted points or labels")
+    smallest = float(info[SMALLEST_TEXT_KEY]) if SMALLEST_TEXT_KEY in info else None
+    if smallest is not None:
+        shown = smallest * image["shown"] / image["natural"]
+        MEASURED.setdefault(width, []).append((name, round(shown, 1), smallest))
+        at = shown if width >= COLUMN_TEXT_WIDTH else smallest
+        if at < small_print - 0.05:
+            problems.append(f"{name}: smallest text {at:.1f} px < the small print's {small_print:.1f} px")
+    return problems
+
+
+#: Smallest rendered plot text of every figure seen, by window width: (file, px on screen, px at full size).
+MEASURED = {}
+
+
+@pytest.mark.parametrize("width", WIDTHS)
+@pytest.mark.parametrize("path", PAGES)
+def test_page_renders_offline_without_overflow(browser, built_book, profile, path, width):
+    min_images, min_math = EXPECTED.get(path, (0, 0))
+    report, console = probe_page(built_book / path, profile, width)
+
+    assert report["overflow"] == [], f"{path} overflows at {width} px"
+    assert report["splitWords"] == [], f"{path}: words or numbers of a table split across lines at {width} px"
+    figures = [image for image in report["images"] if image["inArticle"] and image["src"].startswith("file:")]
+    problems = [problem for image in figures for problem in figure_text(image, report["smallPrint"], width)]
+    assert problems == [], f"{path} at {width} px"
 
     assert report["errors"] == [] and report["failedLoads"] == []
     problems = [line for line in console

@@ -282,7 +282,15 @@ def test_markdown_table():
 def test_markdown_table_writes_a_negative_zero_as_zero():
     frame = pd.DataFrame({"deviation [%]": [round(-0.004, 1), np.float64(-0.0), -0.1]})
     rows = report.markdown_table(frame, index=False).splitlines()[2:]
-    assert rows == ["| 0.0 |", "| 0.0 |", "| -0.1 |"]
+    assert rows == ["| 0 |", "| 0 |", "| -0.1 |"]
+
+
+def test_markdown_table_headings_in_words_numbers_at_engineering_precision():
+    frame = pd.DataFrame({"assumed_s": [2.0, 1339.255], "specific_energy_J_per_cm2": [np.nan, 561.894],
+                          "speed [rpm]": [None, 12891.3]})
+    lines = report.markdown_table(frame, index=False).splitlines()
+    assert lines[0] == "| assumed [s] | specific energy [J/cm²] | speed [rpm] |"
+    assert lines[2:] == ["| 2 | – | – |", "| 1339 | 561.9 | 12,891 |"]
 
 
 def test_markdown_table_breaks_long_words_only():

@@ -12,6 +12,9 @@ them (its ``source-read`` event replaces a marker line of the Markdown page):
   commit, build date and, for each computed page, the time it took to execute
   and the model statuses it reports.
 
+Every image is given alt text (its figure's caption) and a link to itself at
+full size (:func:`describe_images`).
+
 The repository's public URL is not written anywhere in the repository: the
 build reads it from the environment (:func:`repository_url`).  When it is
 known, the theme shows its repository button and the provenance page links to
@@ -248,8 +251,35 @@ def _repository_button(app, config):
     config.html_theme_options["use_repository_button"] = True
 
 
+def describe_images(app, doctree) -> None:
+    """Give every image of a page alt text and a link to itself at full size, in place.
+
+    Alt text: the caption of the figure the image is shown in (what it
+    shows, in words), else the page's title; an image's file name (Sphinx's
+    default) tells a reader nothing.  The link: an image shrunk into the
+    column (on a phone, a third of its size) opens at its own size when
+    tapped; Sphinx links an image to its full size when a scale is set, and
+    a scale of 100 % leaves its size as it is.
+    """
+    from docutils import nodes
+
+    titles = list(doctree.findall(nodes.title))
+    page_title = titles[0].astext() if titles else ""
+    for image in doctree.findall(nodes.image):
+        if not image.get("alt"):
+            figure = image.parent
+            while figure is not None and not isinstance(figure, nodes.figure):
+                figure = figure.parent
+            captions = list(figure.findall(nodes.caption)) if figure is not None else []
+            text = " ".join(captions[0].astext().split()) if captions else f"Figure of the page {page_title}"
+            image["alt"] = text
+        if not any(key in image for key in ("scale", "width", "height")):
+            image["scale"] = 100
+
+
 def setup(app):
-    """Register the page generators and the repository button with Sphinx."""
+    """Register the page generators, the images' alt text and links, and the repository button with Sphinx."""
     app.connect("config-inited", _repository_button)
     app.connect("source-read", _source_read)
+    app.connect("doctree-read", describe_images)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

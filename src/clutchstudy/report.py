@@ -542,15 +542,57 @@ def _breakable(text):
     return _LONG_WORD.sub(lambda m: re.sub(r"([/._])", "\\1\u200b", m.group(0)), text)
 
 
+#: Unit suffixes of snake_case column names and how a heading writes them, longest first.
+UNIT_SUFFIXES = {
+    "J_per_cm2": "J/cm²", "W_per_cm2": "W/cm²", "rad_s": "rad/s", "m_s2": "m/s²", "m_s": "m/s", "mm3": "mm³",
+    "m3": "m³", "cm2": "cm²", "Nm": "N m", "kNm": "kN m", "percent": "%", "pct": "%", "rpm": "rpm", "kW": "kW",
+    "W": "W", "kJ": "kJ", "J": "J", "MPa": "MPa", "kN": "kN", "N": "N", "C": "°C", "K": "K", "mm": "mm", "m": "m",
+    "kg": "kg", "t": "t", "h": "h", "s": "s",
+}
+
+#: Written in a table cell whose value is missing (None or NaN).
+MISSING = "–"
+
+#: Significant digits of a computed number in a table: what an engineer reads.
+TABLE_DIGITS = 4
+
+
+def heading(name) -> str:
+    """A column name as a table heading: snake_case in words, a unit suffix in brackets.
+
+    ``"assumed_s"`` -> ``"assumed [s]"``, ``"specific_energy_J_per_cm2"`` ->
+    ``"specific energy [J/cm²]"``; a name with spaces is kept as written.
+    """
+    name = str(name)
+    if " " in name or "_" not in name:
+        return name
+    for suffix, unit in UNIT_SUFFIXES.items():
+        if name.endswith("_" + suffix):
+            return f"{name[:-len(suffix) - 1].replace('_', ' ')} [{unit}]"
+    return name.replace("_", " ")
+
+
+def table_cell(value) -> str:
+    """A table cell as the book prints it: floats at :data:`TABLE_DIGITS` significant digits, missing as –."""
+    if value is None or value is pd.NA or (isinstance(value, (float, np.floating)) and np.isnan(value)):
+        return MISSING
+    if isinstance(value, (float, np.floating)):
+        if value == 0.0:
+            return "0"  # never -0
+        return format_value(float(value), TABLE_DIGITS) if np.isfinite(value) else str(value)
+    return str(value)
+
+
 def markdown_table(frame: pd.DataFrame, index=True) -> str:
-    """A DataFrame as a Markdown pipe table (the book renders it with wrapping cells).
+    """A DataFrame as a Markdown pipe table (the book renders it in a box of its own that scrolls sideways).
 
     The index levels become the first columns when ``index`` is true; a
-    MultiIndex level repeats its label only where it changes.  Cells are
-    written with ``str`` (a negative zero as 0.0); a ``|`` inside a cell is escaped, and words longer
-    than :data:`LONG_WORD` characters may break after '/', '.' and '_'
-    (zero-width spaces), so that paths and dotted keys do not widen the table
-    beyond the page.
+    MultiIndex level repeats its label only where it changes.  Headings are
+    written in words (:func:`heading`); cells by :func:`table_cell` (numbers at
+    engineering precision, a missing value as –); a ``|`` inside a cell is
+    escaped, and words longer than :data:`LONG_WORD` characters may break
+    after '/', '.' and '_' (zero-width spaces), so that paths and dotted keys
+    do not widen the table beyond the page.
     """
     columns = list(frame.columns)
     rows = []
@@ -568,11 +610,9 @@ def markdown_table(frame: pd.DataFrame, index=True) -> str:
         rows = [list(values) for values in frame.itertuples(index=False)]
 
     def cell(value):
-        if isinstance(value, float) and value == 0.0:
-            value = 0.0  # a deviation that rounds to zero reads 0.0, never -0.0
-        return _breakable(str(value).replace("|", "\\|").replace("\n", " "))
+        return _breakable(table_cell(value).replace("|", "\\|").replace("\n", " "))
 
-    lines = ["| " + " | ".join(cell(c) for c in columns) + " |",
+    lines = ["| " + " | ".join(cell(heading(c)) for c in columns) + " |",
              "| " + " | ".join("---" for _ in columns) + " |"]
     lines += ["| " + " | ".join(cell(v) for v in row) + " |" for row in rows]
     return "\n".join(lines)
@@ -936,10 +976,15 @@ def recorded(value):
 
 
 def glue(name: str, value, display: bool = True) -> None:
-    """``myst_nb.glue`` of :func:`recorded` ``value``: what every page uses to put a number in its text."""
+    """``myst_nb.glue`` of :func:`recorded` ``value``: what every page uses to put a number in its text.
+
+    A matplotlib figure is glued as a :class:`~clutchstudy.figures.ColumnFigure`: drawn for the book's column.
+    """
     from myst_nb import glue as myst_glue
 
-    myst_glue(name, recorded(value), display=display)
+    from .figures import ColumnFigure
+
+    myst_glue(name, ColumnFigure(value) if isinstance(value, Figure) else recorded(value), display=display)
 
 
 def glue_figure(key: str, fig: Figure, name: str) -> None:

@@ -231,7 +231,8 @@ def _chain(ax, elements, y=4.9, x_start=0.5):
         else:
             _shaft(ax, x0, x1, y)
             {"inertia": _inertia, "clutch": _clutch, "gear": _gear_stage}[kind](ax, xc, y, symbol)
-        _text(ax, xc, y - 1.45, name, size=FONT)
+        # one word a line: neighbouring names stay apart at the book's text size
+        _text(ax, xc, y - 1.2, name.replace(" ", "\n"), va="top", size=FONT, linespacing=1.0)
         x0 = x1
 
 
