@@ -138,6 +138,11 @@ def test_banner_names_the_file_its_status_and_the_rerun_command(uncalibrated_fil
     assert f"papermill book/templates/driveoff.ipynb driveoff_2.ipynb -p vehicle_file {VEHICLE_FILE} -p profile 2" \
         in banner
     assert 'download="reference-truck.yaml" href="data:text/yaml;base64,' in banner
+    assert "from the book's folder" in banner
+    # a file parameter names the output by its stem: no folder in the output's name
+    assert report.rerun_command("compare.ipynb", "a.yaml", {"other_vehicle_file": "data/vehicles/medium-truck.yaml"}) \
+        == ("papermill book/templates/compare.ipynb compare_medium-truck.ipynb -p vehicle_file a.yaml "
+            "-p other_vehicle_file data/vehicles/medium-truck.yaml")
     other = report.vehicle_banner(str(uncalibrated_file), "life.ipynb")
     assert "plain-truck.yaml" in other and "not calibrated to the paper" in other
 

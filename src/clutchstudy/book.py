@@ -27,6 +27,7 @@ import json
 import multiprocessing
 import os
 import re
+import shlex
 import shutil
 import signal
 import subprocess
@@ -315,11 +316,22 @@ def execute_notebooks(notebooks, book_root, output_root, vehicle_file: str,
     return {nb.output: seconds[index] for index, nb in enumerate(notebooks)}
 
 
-def _provenance_file(folder: Path, vehicle_file, pages: dict, jobs: int, started: float) -> Path:
+def rebuild_command(vehicle_file=None, out_dir=None) -> str:
+    """The one command that rebuilds a whole book: ``clutchstudy book`` with the build's vehicle and output."""
+    words = ["clutchstudy", "book"]
+    if vehicle_file is not None:
+        words += ["--vehicle", shlex.quote(str(vehicle_file))]
+    if out_dir is not None:
+        words += ["--out", shlex.quote(str(out_dir))]
+    return " ".join(words)
+
+
+def _provenance_file(folder: Path, vehicle_file, pages: dict, jobs: int, started: float, command: str) -> Path:
     """Write the execution records the provenance page shows (:mod:`clutchstudy.bookext`); return the file."""
     path = folder / "provenance.json"
     path.write_text(json.dumps({"vehicle_file": str(vehicle_file), "pages": pages, "jobs": jobs,
-                                "wall_time_s": time.perf_counter() - started}), encoding="utf-8")
+                                "wall_time_s": time.perf_counter() - started, "command": command}),
+                    encoding="utf-8")
     return path
 
 
@@ -595,7 +607,8 @@ def build_book(vehicle_file=None, out_dir=None, jobs: int = 2) -> Path:
             started = time.perf_counter()
             pages = execute_notebooks(NOTEBOOKS, staging, staging, str(vehicle), jobs)
             (staging / "_build").mkdir(exist_ok=True)
-            records = _provenance_file(staging / "_build", vehicle, pages, jobs, started)
+            records = _provenance_file(staging / "_build", vehicle, pages, jobs, started,
+                                       rebuild_command(vehicle, out_dir))
             build_html(staging, label=f"vehicle file {vehicle}: ", provenance=records)
             # Swap: the previous output is removed only once the new one is complete.
             previous = out_dir.with_name(f".{out_dir.name}.previous")
@@ -629,7 +642,8 @@ def _build_reference(out_dir, jobs: int) -> Path:
                 target = REPO_ROOT / nb.output
                 target.parent.mkdir(parents=True, exist_ok=True)
                 os.replace(scratch / nb.output, target)
-            records = _provenance_file(scratch, REFERENCE_VEHICLE, pages, jobs, started)
+            records = _provenance_file(scratch, REFERENCE_VEHICLE, pages, jobs, started,
+                                       rebuild_command(out_dir=out_dir))
             if out_dir is None:
                 return build_html(REPO_ROOT, label=f"vehicle file {vehicle}: ", provenance=records)
             out_dir.mkdir(parents=True, exist_ok=True)

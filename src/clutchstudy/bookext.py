@@ -9,7 +9,8 @@ them (its ``source-read`` event replaces a marker line of the Markdown page):
   the executed notebooks: a figure whose caption begins "Counterpart of the
   paper's Fig. N" redraws Fig. N.
 * ``book/provenance.md``, marker ``% generated: provenance`` -- package version,
-  commit, build date and, for each computed page, the time it took to execute
+  commit, build date, the vehicle file (path and SHA-256), the command that
+  rebuilds the whole book and, for each computed page, the time it took to execute
   and the model statuses it reports.
 
 Every image is given alt text (its figure's caption) and a link to itself at
@@ -30,6 +31,7 @@ the committed notebooks) says that nothing was executed.
 from __future__ import annotations
 
 import datetime
+import hashlib
 import json
 import os
 import re
@@ -172,6 +174,29 @@ def repository_row(found: tuple[str, str] | None) -> str:
     return f"| repository | <{url}> (from {source}) |"
 
 
+def vehicle_row(book_folder: Path) -> str:
+    """The provenance table's vehicle row: the file the pages were executed for, its path and SHA-256.
+
+    The file is the one the executed notebooks name (their papermill
+    parameter ``vehicle_file``); a repository-relative path is shown as
+    written, an absolute one in full.
+    """
+    from .book import NOTEBOOKS, resolve_repo_path
+
+    executed = book_folder.parent / NOTEBOOKS[0].output
+    if not executed.is_file():
+        return "| vehicle | unknown: no executed notebook in this build |"
+    written = nbformat.read(executed, as_version=4).metadata.get("papermill", {}).get("parameters", {}).get(
+        "vehicle_file")
+    if not written:
+        return "| vehicle | unknown: the notebooks do not record their vehicle file |"
+    try:
+        digest = hashlib.sha256(resolve_repo_path(written).read_bytes()).hexdigest()
+    except OSError:
+        return f"| vehicle | `{written}` (not found by this build: no hash) |"
+    return f"| vehicle | `{written}`, SHA-256 `{digest}` |"
+
+
 def provenance_markdown(book_folder: Path, records: dict | None, now: datetime.datetime | None = None,
                         repository: tuple[str, str] | None = None) -> str:
     """The provenance page's body: version, commit, date, and per page its wall time and statuses.
@@ -204,13 +229,17 @@ def provenance_markdown(book_folder: Path, records: dict | None, now: datetime.d
         f"| commit | `{commit}`{dirty} |",
         f"| built | {now:%Y-%m-%d %H:%M} UTC |",
     ]
+    head.append(vehicle_row(book_folder))
     if records:
-        head.append(f"| vehicle file | `{Path(records['vehicle_file']).name}` |")
         # One short word per label: the labels' column is as narrow as its longest word allows.
         head.append(f"| executed | {len(records['pages'])} notebooks, in {records['wall_time_s']:.0f} s "
                     f"with {records['jobs']} workers |")
     else:
         head.append("| executed | no notebook in this build: the pages show the committed outputs |")
+    from .book import rebuild_command
+
+    command = (records or {}).get("command") or rebuild_command()
+    head.append(f"| rebuild | `{command}` (the whole book: every notebook executed, then the HTML) |")
     from .book import NOTEBOOKS
 
     rows = ["| page | wall time [s] | status |", "| --- | --- | --- |"]

@@ -162,8 +162,9 @@ def cmd_cycle(args):
 
 
 def cmd_table1(args):
+    from .report import paper_role
     from .table1 import compute_table1, to_frame, to_markdown
-    table = compute_table1(_vehicle(args.vehicle))
+    table = compute_table1(paper_role(_vehicle(args.vehicle)))  # targets only for a vehicle calibrated to the paper
     if args.json:
         print(json.dumps(_jsonable(table), indent=2))
     elif args.csv:

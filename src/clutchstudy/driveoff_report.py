@@ -92,6 +92,75 @@ def status_reason(vehicle: VehicleSpec, profile: int) -> str:
             "10-drive-off thermal cases only, so the gap to the paper is a genuine test of the model")
 
 
+#: A drive-off's regime (its ``status``) as the book names it in a claim "profile N (regime)".
+REGIME_WORDS = {
+    "fixed_point": "a fixed point",
+    "release_limited": "release-limited",
+    "lock_boundary": "at the lock boundary",
+    "imposed_zone": "an imposed zone",
+    "no_fixed_point": "no fixed point",
+    "not_converged": "not converged",
+}
+
+
+def regime_claim(result) -> str:
+    """What set a drive-off's modulation zone, as one clause that starts "profile N (regime)".
+
+    The regime is the result's own ``status`` in :data:`REGIME_WORDS`, so a
+    page can never call a release-limited launch a fixed point; a
+    release-limited clause names the driver's shortest release and where
+    the vehicle file says it comes from.
+    """
+    head = f"profile {result.profile} ({REGIME_WORDS[result.status]})"
+    if result.status == "fixed_point":
+        return f"{head}: its zone lasts as long as the slip it produces, {result.slip_time:.2f} s"
+    if result.status == "release_limited":
+        from .report import source_entry
+
+        source = (source_entry(result.vehicle.sources, "driver.minimum_release_time") or {}).get("status")
+        origin = f"a value the vehicle file marks as {source}" if source else "a value the vehicle file gives"
+        return (f"{head}: the clutch locks after {result.slip_time:.2f} s, within the driver's shortest release, "
+                f"so the zone is that release, {result.zone_duration:.2f} s (driver.minimum_release_time, "
+                f"{origin})")
+    return f"{head}: zone {result.zone_duration:.2f} s, slip {result.slip_time:.2f} s"
+
+
+def regime_consequence(results) -> str:
+    """What the profiles' regimes mean for their slip times against the paper's (one or two sentences)."""
+    limited = [r.profile for r in results if r.status == "release_limited"]
+    fixed = [r.profile for r in results if r.status == "fixed_point"]
+    sentences = []
+    if fixed:
+        names = " and ".join(f"profile {p}" for p in fixed)
+        sentences.append(f"For {names} the slip time is the fixed point of the paper's Eq. 4, set by the profile's "
+                         "shape: a slow-start pedal needs a longer zone to synchronise, a fast-start pedal a "
+                         "shorter one, so nearly equal slip times for all three could only come from profiles that "
+                         "differ slightly")
+    if limited:
+        names = " and ".join(f"profile {p}" for p in limited)
+        verb = "is" if len(limited) == 1 else "are"
+        sentences.append(f"{names[0].upper()}{names[1:]} {verb} set by the driver's shortest release instead, an input of the vehicle "
+                         "file rather than of the paper, so a gap to the paper's slip time there says more about "
+                         "that value than about the model")
+    return ". ".join(sentences) + "." if sentences else ""
+
+
+def fade_claim(start_C: float, final_C: float, cold_slip: float, hot_slip: float) -> str:
+    """What the plate temperature of a duty cycle does to its later launches, from the numbers (one sentence).
+
+    Parameters: the plate at the first and after the last drive-off (°C), and
+    the slip time (s) of one launch from each of those plate temperatures.
+    """
+    if final_C <= start_C:
+        return (f"The plate ends the cycle at {final_C:.1f} °C, no hotter than its {start_C:.1f} °C at the start, "
+                "so the friction coefficient does not fade and later launches do not slip longer")
+    if round(hot_slip, 2) > round(cold_slip, 2):
+        return (f"The temperatures also feed back: the plate heats from {start_C:.1f} to {final_C:.1f} °C and its "
+                "friction coefficient fades, so later launches slip longer and heat more")
+    return (f"The plate heats from {start_C:.1f} to {final_C:.1f} °C, not enough for its friction coefficient to "
+            "fade: later launches slip no longer than the first")
+
+
 def energy_order(energies: Mapping[str, float]) -> str:
     """The labels sorted by rising energy and joined by " < ", e.g. "profile 2 < profile 1 < profile 3"."""
     return " < ".join(sorted(energies, key=energies.get))

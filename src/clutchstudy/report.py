@@ -715,10 +715,21 @@ def data_uri_link(content: str | bytes, filename: str, label: str, mime: str = "
     return f'<a download="{html.escape(filename)}" href="data:{mime};base64,{payload}">{html.escape(label)}</a>'
 
 
+#: Where a page's rerun command runs: the folder that holds the book's ``_config.yml`` and ``book/templates``.
+RERUN_FOLDER = ("the book's folder (the repository for the reference truck's book, the `--out` folder of "
+                "`clutchstudy book` for another vehicle's)")
+
+
 def rerun_command(template: str, vehicle_file: str, parameters: dict | None = None) -> str:
-    """The papermill command that reruns one page: its template, for a vehicle file, with its parameters."""
+    """The papermill command that reruns one page, run from :data:`RERUN_FOLDER`.
+
+    Its template, for a vehicle file, with its parameters; the executed
+    notebook is written into that folder, named for the template and the
+    parameters' values (a file parameter by its file's stem, so that the name
+    has no folder in it).
+    """
     stem = Path(template).stem
-    suffix = "".join(f"_{v}" for v in (parameters or {}).values())
+    suffix = "".join(f"_{Path(str(v)).stem}" for v in (parameters or {}).values())
     args = "".join(f" -p {k} {v}" for k, v in (parameters or {}).items())
     return (f"papermill book/templates/{Path(template).name} {stem}{suffix}.ipynb "
             f"-p vehicle_file {vehicle_file}{args}")
@@ -758,7 +769,7 @@ def vehicle_banner(vehicle_file, template: str, parameters: dict | None = None) 
     return (f":::{{admonition}} Vehicle: {vehicle.name}\n:class: note vehicle-banner\n"
             f"Computed for the vehicle file `{path.name}` ({download}): "
             f"{vehicle.body.mass / 1000:.4g} t on a {vehicle.road.grade * 100:.4g} % grade; {status}.\n\n"
-            f"Rerun this page: `{rerun_command(template, vehicle_file, parameters)}`\n:::")
+            f"Rerun this page, from {RERUN_FOLDER}: `{rerun_command(template, vehicle_file, parameters)}`\n:::")
 
 
 def show_banner(vehicle_file, template: str, parameters: dict | None = None) -> None:

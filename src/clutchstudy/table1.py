@@ -55,8 +55,9 @@ def _profile_values(vehicle, profile):
     if cycle.life_extrapolated:
         notes.append("life extrapolated beyond the life curve's range")
     if cycle.facing_overheated:
-        notes.append(f"the plate reaches {s['max_plate_temp_C']:.0f} degC, above the "
-                     f"{s['facing_degradation_temp_C']:.0f} degC at which an organic facing degrades")
+        # the peak of the cycle, not the final temperature the cell shows
+        notes.append(f"the plate peaks at {s['max_plate_temp_C']:.0f} °C during the cycle, above the "
+                     f"{s['facing_degradation_temp_C']:.0f} °C at which an organic facing degrades")
     note = "; ".join(notes) or None
     return values, note, first.status
 
@@ -68,7 +69,12 @@ def _deviation(model, paper):
 
 
 def compute_table1(vehicle: VehicleSpec) -> dict:
-    """Table 1 for ``vehicle``: ``{"vehicle": name, "rows": [...]}`` (see the module docstring).
+    """Table 1 for ``vehicle``: ``{"vehicle": name, "calibrated_to_paper": bool, "rows": [...]}``.
+
+    ``calibrated_to_paper`` is whether ``vehicle`` lists calibrated values
+    (pass :func:`clutchstudy.report.paper_role` of a vehicle to count only a
+    calibration with its report); without it the paper's column is the
+    paper's truck's, for comparison.
 
     Each row: ``name``, ``model`` and ``paper`` (dicts over ``FIELDS``,
     None where there is no value), ``deviation_percent``, ``calibrated``
@@ -106,7 +112,7 @@ def compute_table1(vehicle: VehicleSpec) -> dict:
             "status": status,
             "note": note,
         })
-    return {"vehicle": vehicle.name, "rows": rows}
+    return {"vehicle": vehicle.name, "calibrated_to_paper": calibrated_vehicle, "rows": rows}
 
 
 def to_frame(table: dict) -> pd.DataFrame:
@@ -147,5 +153,10 @@ def to_markdown(table: dict) -> str:
                 text += " *"
             cells.append(text)
         body.append(f"| {row['name']} | " + " | ".join(cells) + " |")
-    return (header + "\n".join(body) + "\n\nmodel (paper, deviation); * = calibration target, all other model "
-            "cells are predictions.\n")
+    if table.get("calibrated_to_paper", True):
+        legend = "model (paper, deviation); * = calibration target, all other model cells are predictions."
+    else:
+        legend = (f"model (paper, deviation). {table['vehicle']} is not calibrated to the paper: every model cell "
+                  "is a prediction for it, and the values in brackets are the paper's truck's, for comparison; "
+                  "a deviation says how far this vehicle is from the paper's truck, not how good the model is.")
+    return header + "\n".join(body) + f"\n\n{legend}\n"
