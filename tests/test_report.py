@@ -254,6 +254,11 @@ def test_figures(vehicle):
     assert report.placeholder_figure("nothing").axes[0].texts[0].get_text() == "nothing"
 
 
+def test_with_article():
+    assert [report.with_article(n) for n in ("8", "12", "11", "18.5", "80", "1", "110", "11,000", "0.8")] == \
+        ["an 8", "a 12", "an 11", "an 18.5", "an 80", "a 1", "a 110", "an 11,000", "a 0.8"]
+
+
 def test_format_value():
     assert report.format_value(171.99005) == "171.99"
     assert report.format_value(0.000787649) == "0.00078765"

@@ -545,6 +545,17 @@ def _stage_sources(staging: Path) -> None:
             shutil.copy2(source_path, staging / source)
 
 
+def _retitle(config: Path, vehicle_name: str) -> None:
+    """Give a staged book the title of its vehicle (site title, browser tab), in place.
+
+    The ``title:`` line of the staged ``_config.yml`` is replaced by a JSON
+    string, which YAML reads as written whatever characters the name holds.
+    """
+    title = json.dumps(f"Clutch energy and clutch life: {vehicle_name}", ensure_ascii=False)
+    text = config.read_text(encoding="utf-8")
+    config.write_text(re.sub(r"(?m)^title: .*$", lambda _: f"title: {title}", text, count=1), encoding="utf-8")
+
+
 def build_book(vehicle_file=None, out_dir=None, jobs: int = 2) -> Path:
     """Execute the book's notebooks for a vehicle and build the HTML book.
 
@@ -604,6 +615,9 @@ def build_book(vehicle_file=None, out_dir=None, jobs: int = 2) -> Path:
         staging = _new_work_folder(out_dir.parent, f".{out_dir.name}.staging-")
         try:
             _stage_sources(staging)
+            from .vehicle import load_vehicle
+
+            _retitle(staging / "_config.yml", load_vehicle(vehicle).name)
             started = time.perf_counter()
             pages = execute_notebooks(NOTEBOOKS, staging, staging, str(vehicle), jobs)
             (staging / "_build").mkdir(exist_ok=True)

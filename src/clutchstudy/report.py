@@ -532,6 +532,17 @@ def format_value(value, digits=5):
     return f"{value:.{digits}g}"
 
 
+def with_article(number: str) -> str:
+    """A number as written, with the indefinite article its English reading takes: "an 8", "a 12", "an 11.5".
+
+    "an" before a number read with a vowel first: eight..., eighty..., eight
+    hundred..., eleven, eighteen, and eleven or eighteen thousand...
+    """
+    whole = number.lstrip("+").split(".")[0].replace(",", "")
+    vowel = whole.startswith("8") or (whole[:2] in ("11", "18") and len(whole) in (2, 5))
+    return f"{'an' if vowel else 'a'} {number}"
+
+
 #: Words longer than this get break opportunities in :func:`markdown_table`.
 LONG_WORD = 16
 _LONG_WORD = re.compile(r"\S{%d,}" % (LONG_WORD + 1))
@@ -768,7 +779,8 @@ def vehicle_banner(vehicle_file, template: str, parameters: dict | None = None) 
     download = data_uri_link(path.read_text(encoding="utf-8"), path.name, f"download {path.name}", "text/yaml")
     return (f":::{{admonition}} Vehicle: {vehicle.name}\n:class: note vehicle-banner\n"
             f"Computed for the vehicle file `{path.name}` ({download}): "
-            f"{vehicle.body.mass / 1000:.4g} t on a {vehicle.road.grade * 100:.4g} % grade; {status}.\n\n"
+            f"{vehicle.body.mass / 1000:.4g} t on {with_article(f'{vehicle.road.grade * 100:.4g}')} % grade; "
+            f"{status}.\n\n"
             f"Rerun this page, from {RERUN_FOLDER}: `{rerun_command(template, vehicle_file, parameters)}`\n:::")
 
 
