@@ -1,5 +1,6 @@
 # clutchstudy: build the book and run the tests from a fresh clone.
-#   make book    build the Jupyter Book (offline) into book/_build/html
+#   make book    build the Jupyter Book (offline) into _build/html, and its PDF
+#                _build/html/clutchstudy.pdf (installs Debian chromium if it is missing)
 #   make test    run the test suite and nbval on every committed notebook
 #                (installs Debian chromium if it is missing)
 #   make bench   time the drive-off model (JSON on stdout)
@@ -29,7 +30,12 @@ test: venv
 		--nbval --nbval-current-env --nbval-sanitize-with book/nbval-sanitize.cfg
 
 book: venv
+	@if [ ! -x /usr/bin/chromium ]; then \
+		echo "chromium is missing: installing it to print the book's PDF"; \
+		apt-get update && apt-get install -y --no-install-recommends chromium; \
+	fi
 	$(VENV)/bin/clutchstudy book
+	$(VENV)/bin/python -c 'from clutchstudy.book import build_pdf; print(build_pdf())'
 
 bench: venv
 	$(VENV)/bin/clutchstudy bench --json

@@ -46,21 +46,8 @@ REPOSITORY_VARIABLES = (REPOSITORY_ENV, "GITHUB_SERVER_URL", "GITHUB_REPOSITORY"
 @pytest.fixture(scope="session")
 def user_vehicle_book(tmp_path_factory):
     """The whole book built for :data:`USER_VEHICLE`; returns (vehicle file, ``_build/html``)."""
-    import yaml
-
-    from clutchstudy.vehicle import REFERENCE_LIFE_CURVE
-
-    document = yaml.safe_load((REPO_ROOT / "data/vehicles/reference-truck.yaml").read_text(encoding="utf-8"))
-    for key in ("calibrated", "sources"):
-        document.pop(key)
-    document["name"] = USER_VEHICLE["name"]
-    document["vehicle"]["mass"] = USER_VEHICLE["mass"]
-    document["road"]["grade"] = USER_VEHICLE["grade"]
-    # Absolute: the file lives far from the repository's life curve.
-    document["life"]["curve_file"] = str(REFERENCE_LIFE_CURVE)
     folder = tmp_path_factory.mktemp("elsewhere")
-    vehicle = folder / "test-tractor.yaml"
-    vehicle.write_text(yaml.safe_dump(document, sort_keys=False), encoding="utf-8")
+    vehicle = write_program_vehicle(folder, "test-tractor", USER_VEHICLE)
     saved = os.environ.get(REPOSITORY_ENV)
     os.environ[REPOSITORY_ENV] = USER_REPOSITORY
     try:
@@ -70,6 +57,42 @@ def user_vehicle_book(tmp_path_factory):
         if saved is not None:
             os.environ[REPOSITORY_ENV] = saved
     return vehicle, html
+
+
+#: The light and the heavy truck of the page-claims test: the reference truck as a program would
+#: write it, with another name, mass and grade (the light one launches release-limited on all three
+#: profiles and ends its cycle cooler than it starts; the heavy one mixes fixed points and a
+#: release-limited launch and heats its plate to about 240 °C).
+CLAIMS_VEHICLES = {"light": {"name": "Test light truck, program-written", "mass": "14 t", "grade": "5 %"},
+                   "heavy": {"name": "Test heavy truck, program-written", "mass": "58 t", "grade": "10 %"}}
+
+
+def write_program_vehicle(folder, stem, changes):
+    """The reference truck as ``yaml.safe_dump`` writes it (no comments, no ``calibrated:``, no ``sources:``),
+    with ``changes`` (name, mass, grade), as ``folder/stem.yaml``; returns the path."""
+    import yaml
+
+    from clutchstudy.vehicle import REFERENCE_LIFE_CURVE
+
+    document = yaml.safe_load((REPO_ROOT / "data/vehicles/reference-truck.yaml").read_text(encoding="utf-8"))
+    for key in ("calibrated", "sources"):
+        document.pop(key)
+    document["name"] = changes["name"]
+    document["vehicle"]["mass"] = changes["mass"]
+    document["road"]["grade"] = changes["grade"]
+    # Absolute: the file lives far from the repository's life curve.
+    document["life"]["curve_file"] = str(REFERENCE_LIFE_CURVE)
+    vehicle = folder / f"{stem}.yaml"
+    vehicle.write_text(yaml.safe_dump(document, sort_keys=False), encoding="utf-8")
+    return vehicle
+
+
+@pytest.fixture(scope="session", params=sorted(CLAIMS_VEHICLES))
+def claims_vehicle_book(request, tmp_path_factory):
+    """The whole book built for a light and for a heavy truck; returns (vehicle file, ``_build/html``)."""
+    folder = tmp_path_factory.mktemp(request.param)
+    vehicle = write_program_vehicle(folder, f"{request.param}-truck", CLAIMS_VEHICLES[request.param])
+    return vehicle, build_book(vehicle, out_dir=folder / "book", jobs=2)
 
 
 @pytest.fixture(params=["reference", "other vehicle"])

@@ -403,6 +403,61 @@ def build_html(book_root, path_output=None, label: str = "", provenance=None) ->
     return path_output / "_build" / "html"
 
 
+#: The PDF of the whole book, written into the HTML folder (the introduction links to it).
+PDF_NAME = "clutchstudy.pdf"
+
+#: Debian's Chromium, which prints the PDF.
+CHROMIUM = "/usr/bin/chromium"
+
+
+def build_pdf(book_root=REPO_ROOT, html_dir=None) -> Path:
+    """Print the whole book into one PDF, offline: a single-page HTML build printed by headless Chromium.
+
+    The single page is built from the same sources as the HTML (the executed
+    notebooks, nothing executed) into a temporary folder; Chromium waits for
+    the equations to be typeset (virtual time) and prints it without the
+    browser's headers and footers.
+
+    Parameters
+    ----------
+    book_root : path-like
+        Folder holding ``_config.yml`` and ``_toc.yml``.
+    html_dir : path-like, optional
+        Where the PDF goes; default ``book_root/_build/html`` (beside the HTML book).
+
+    Returns
+    -------
+    pathlib.Path
+        The PDF, :data:`PDF_NAME`.
+
+    Raises
+    ------
+    BookBuildError
+        If the single-page build or Chromium fails, or Chromium is missing.
+    """
+    book_root = Path(book_root)
+    html_dir = Path(html_dir) if html_dir is not None else book_root / "_build" / "html"
+    if not Path(CHROMIUM).is_file():
+        raise BookBuildError(f"the PDF needs Debian's chromium ({CHROMIUM}): apt-get install chromium")
+    with tempfile.TemporaryDirectory(prefix="clutchstudy-pdf-") as scratch:
+        command = [sys.executable, "-c", "from jupyter_book.cli.main import main; main()", "build", str(book_root),
+                   "--all", "--builder", "singlehtml", "--path-output", scratch]
+        done = subprocess.run(command, capture_output=True, text=True)
+        page = Path(scratch) / "_build" / "singlehtml" / "index.html"
+        if done.returncode != 0 or not page.is_file():
+            raise BookBuildError(f"single-page build of {book_root} failed: {(done.stderr or done.stdout)[-500:]}")
+        target = html_dir / PDF_NAME
+        html_dir.mkdir(parents=True, exist_ok=True)
+        printed = subprocess.run(
+            [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+             "--disable-component-update", "--no-first-run", f"--user-data-dir={Path(scratch) / 'profile'}",
+             "--host-resolver-rules=MAP * ~NOTFOUND", "--virtual-time-budget=60000", "--no-pdf-header-footer",
+             f"--print-to-pdf={target}", page.as_uri()], capture_output=True, text=True, timeout=600)
+        if printed.returncode != 0 or not target.is_file():
+            raise BookBuildError(f"chromium could not print {page}: {printed.stderr[-500:]}")
+    return target
+
+
 def _validate_vehicle(path: Path) -> None:
     """Check the vehicle before any notebook runs, so a build that must fail fails at once.
 

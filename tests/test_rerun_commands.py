@@ -1,0 +1,71 @@
+"""Every page's rerun command runs as printed, from the folder the page names.
+
+The banner of each computed page prints a papermill command and says where to
+run it: the book's folder (the repository for the reference book, the
+``--out`` folder for another vehicle's).  The test copies what that folder
+holds for the command (``_config.yml`` and ``book/templates``) into a scratch
+folder and runs each page's command there: the compare page's, whose
+parameter is a file, and the introduction's verbatim; every other page's with
+papermill's ``--prepare-only`` (the notebook is parameterised and written,
+not executed: executing all of them is the book build's job).
+"""
+import os
+import shlex
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from bs4 import BeautifulSoup
+
+from clutchstudy.book import REPO_ROOT
+
+#: Pages whose command is run verbatim (executed), not only prepared.
+EXECUTED = ("book/intro.html", "book/compare.html")
+
+
+def rerun_commands(html: Path) -> dict:
+    """Page -> the command its banner prints (only computed pages have one)."""
+    commands = {}
+    for page in sorted((html / "book").glob("*.html")):
+        soup = BeautifulSoup(page.read_text(encoding="utf-8"), "html.parser")
+        for paragraph in soup.select("div.vehicle-banner p"):
+            if paragraph.get_text().startswith("Rerun this page") and paragraph.code:
+                commands[f"book/{page.name}"] = " ".join(paragraph.code.get_text().split())
+    return commands
+
+
+def scratch_copy(book_folder: Path, scratch: Path) -> Path:
+    shutil.copytree(book_folder / "book" / "templates", scratch / "book" / "templates")
+    shutil.copy2(book_folder / "_config.yml", scratch / "_config.yml")
+    return scratch
+
+
+def run_from(folder: Path, command: str, prepare_only: bool):
+    words = shlex.split(command)
+    assert words[0] == "papermill"
+    words[0] = str(Path(sys.executable).with_name("papermill"))
+    if prepare_only:
+        words.append("--prepare-only")
+    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}:{os.environ.get('PATH', '')}"}
+    return subprocess.run(words, cwd=folder, capture_output=True, text=True, env=env, timeout=900)
+
+
+@pytest.mark.parametrize("which", ["reference", "other vehicle"])
+def test_every_rerun_command_runs_from_a_scratch_folder(request, tmp_path, which):
+    if which == "reference":
+        html, book_folder = request.getfixturevalue("book_html"), REPO_ROOT
+    else:
+        html = request.getfixturevalue("user_vehicle_book")[1]
+        book_folder = html.parent.parent
+    commands = rerun_commands(html)
+    assert len(commands) >= 15, "every computed page prints its rerun command"
+    scratch = scratch_copy(book_folder, tmp_path / "scratch")
+    failures = {}
+    for page, command in commands.items():
+        done = run_from(scratch, command, prepare_only=page not in EXECUTED)
+        output = scratch / shlex.split(command)[2]
+        if done.returncode != 0 or not output.is_file():
+            failures[page] = (command, done.stderr[-600:])
+    assert failures == {}
