@@ -63,7 +63,7 @@ def user_vehicle_book(tmp_path_factory):
 #: write it, with another name, mass and grade (the light one launches release-limited on all three
 #: profiles and ends its cycle cooler than it starts; the heavy one mixes fixed points and a
 #: release-limited launch and heats its plate to about 240 °C).
-CLAIMS_VEHICLES = {"light": {"name": "Test light truck, program-written", "mass": "14 t", "grade": "5 %"},
+CLAIMS_VEHICLES = {"light": {"name": "Test light truck, program-written", "mass": "20 t", "grade": "6 %"},
                    "heavy": {"name": "Test heavy truck, program-written", "mass": "58 t", "grade": "10 %"}}
 
 

@@ -15,7 +15,7 @@ and be reported.  The probe measures horizontal
 overflow: the page scrolling sideways, any element of the article reaching
 past the window's right edge (unless inside a box that scrolls), and any
 element of the article that scrolls sideways inside itself other than a
-table's own box.  It also finds words and numbers of tables split across
+table's or a displayed equation's own box.  It also finds words and numbers of tables split across
 lines, and reads each figure's alt text, link and shown size; the test
 computes its smallest text on screen from the size the PNG records
 (:mod:`clutchstudy.figures`) and sets it against the body's small print.
@@ -120,8 +120,9 @@ PROBE = """<script>
       var scrolls = (style.overflowX === "auto" || style.overflowX === "scroll") && el.scrollWidth > el.clientWidth + 1;
       if (box.width > 0 && box.right > width + 1 && !clipped(el)) {
         found.push("past the right edge by " + Math.round(box.right - width) + " px: " + describe(el));
-      } else if (scrolls && !el.classList.contains("pst-scrollable-table-container")) {
-        // only a table's own box may scroll sideways
+      } else if (scrolls && !el.classList.contains("pst-scrollable-table-container") &&
+                 el.tagName.toLowerCase() !== "mjx-container") {
+        // only a table's or a displayed equation's own box may scroll sideways
         found.push("scrolls sideways by " + (el.scrollWidth - el.clientWidth) + " px: " + describe(el));
       }
     });
@@ -187,6 +188,9 @@ PROBE = """<script>
     pre.id = "probe-result";
     pre.textContent = JSON.stringify(result);
     document.body.appendChild(pre);
+    if (window.parent !== window) {
+      window.parent.postMessage(pre.textContent, "*");  // a narrow window's frame (probe_page)
+    }
   }
   window.addEventListener("load", function () {
     var typeset = window.MathJax && window.MathJax.startup && window.MathJax.startup.promise;
@@ -229,15 +233,39 @@ def profile(tmp_path_factory):
     return tmp_path_factory.mktemp("chromium-profile")
 
 
+#: Chromium's least window width, px: a narrower page is opened in a frame that wide (:data:`FRAME`).
+LEAST_WINDOW = 500
+
+#: A page that shows the probe copy in a frame ``{width}`` px wide and writes the report the frame posts.
+FRAME = """<!DOCTYPE html><html><body style="margin:0">
+<iframe src="{src}" style="border:0;width:{width}px;height:900px"></iframe>
+<script>window.addEventListener("message", function (event) {{
+  var pre = document.createElement("pre"); pre.id = "probe-result"; pre.textContent = event.data;
+  document.body.appendChild(pre);
+}});</script></body></html>"""
+
+
 def probe_page(page, profile, width=COLUMN_TEXT_WIDTH):
-    """Open a probe copy of ``page`` in a window ``width`` px wide; return its report and Chromium's console lines."""
+    """Open a probe copy of ``page`` in a window ``width`` px wide; return its report and Chromium's console lines.
+
+    Below :data:`LEAST_WINDOW` the copy is shown in a frame of that width
+    inside a wider window: the frame is the page's viewport (its media
+    queries, its layout) as a phone's screen would be.
+    """
     html = page.read_text()
     probe_copy = page.with_name(page.stem + ".probe.html")
     probe_copy.write_text(html.replace("<head>", "<head>" + PROBE, 1))
+    frame = page.with_name(page.stem + ".frame.html")
+    opened = probe_copy
+    if width < LEAST_WINDOW:
+        frame.write_text(FRAME.format(src=probe_copy.name, width=width))
+        opened = frame
     try:
-        dom, log = chromium("--dump-dom", f"--window-size={width},900", probe_copy.as_uri(), profile=profile)
+        dom, log = chromium("--dump-dom", f"--window-size={max(width, LEAST_WINDOW)},900", opened.as_uri(),
+                            profile=profile)
     finally:
         probe_copy.unlink()
+        frame.unlink(missing_ok=True)
     found = re.search(r'<pre id="probe-result"[^>]*>(.*?)</pre>', dom, re.S)
     assert found, f"{page.name}: the probe did not report (page never finished loading?)"
     console = [line for line in log.splitlines() if ":CONSOLE" in line]

@@ -107,7 +107,7 @@ def place_legends(fig: Figure) -> int:
 
     A free place covers no plotted point (lines are sampled between their
     points) and no annotation.  Legends that find none are merged into one
-    figure legend under the panels (:func:`_figure_legend`).  Returns the
+    figure legend under the panels.  Returns the
     number of points and labels the panel legends cover once placed (0).
     """
     renderer = fig.canvas.get_renderer()
@@ -127,8 +127,9 @@ def place_legends(fig: Figure) -> int:
                 break
         else:
             homeless.append(legend)
-    if homeless:
-        _figure_legend(fig, homeless)
+    # the figure's own legends, and the panels' that found no free place, go under the panels
+    if homeless or fig.legends:
+        _figure_legend(fig, homeless + list(fig.legends))
     fig.draw_without_rendering()
     for ax in fig.axes:
         legend = ax.get_legend()
@@ -139,7 +140,7 @@ def place_legends(fig: Figure) -> int:
 
 
 def _figure_legend(fig: Figure, legends) -> None:
-    """Replace panel legends that find no free place by one legend under the panels (each label once).
+    """Replace ``legends`` by one legend under the panels (each label once), in as many columns as fit its width.
 
     The figure grows by the legend's height, so the panels keep theirs.
     """
@@ -148,12 +149,16 @@ def _figure_legend(fig: Figure, legends) -> None:
         for handle, text in zip(legend.legend_handles, legend.get_texts()):
             handles.setdefault(text.get_text(), handle)
         legend.remove()
-    columns = 2 if len(handles) > 3 else len(handles)
+    renderer = fig.canvas.get_renderer()
+    width, height = fig.get_size_inches()
+    for columns in range(min(len(handles), 3), 0, -1):
+        legend = fig.legend(list(handles.values()), list(handles), loc="outside lower center", ncols=columns,
+                            fontsize=MIN_TEXT_PT, frameon=False)
+        if columns == 1 or legend.get_window_extent(renderer).width <= fig.bbox.width:
+            break
+        legend.remove()
     rows = -(-len(handles) // columns)
-    w, h = fig.get_size_inches()
-    fig.set_size_inches(w, h + rows * MIN_TEXT_PT * 1.6 / 72 + 0.15)
-    fig.legend(list(handles.values()), list(handles), loc="outside lower center", ncols=columns,
-               fontsize=MIN_TEXT_PT, frameon=False)
+    fig.set_size_inches(width, height + rows * MIN_TEXT_PT * 1.6 / 72 + 0.15)
 
 
 def smallest_axis_text_pt(fig: Figure) -> float | None:
