@@ -6,13 +6,15 @@ claims against what the book itself shows elsewhere:
 * **Regimes.** Each drive-off page shows its launch's status in its first
   table (fixed point, release limited, ...).  A claim "profile N (regime)",
   the form :func:`clutchstudy.driveoff_report.regime_claim` writes, must name
-  that status; so must any sentence that speaks of one profile only and
-  calls it a fixed point or release-limited.
+  that status; so must any other "fixed point" or "release-limited", for the
+  profiles mentioned last before it in its paragraph.
 * **Calibrated or predicted.** A page whose banner says the vehicle is not
   calibrated to the paper must not call any of its numbers a calibration
   target.
-* **Extrapolated.** A page that flags a result as extrapolated says in words
-  that it lies outside the life curve.
+* **Extrapolated.** A page that flags a result as extrapolated (a model-status
+  admonition) says in words that it lies outside the life curve.
+
+The text is the article's as a reader sees it, without the code cells.
 * **Another vehicle's book is about that vehicle**: none of its pages names
   the reference truck or its laden mass.
 
@@ -44,10 +46,17 @@ TARGET_CLAIM = re.compile(r"\b(?:is|are) (?:a |its |their )?\**calibration targe
 REFERENCE_WORDS = ("Reference 6x4 heavy truck", "51.9 t")
 
 
-def article_text(path) -> str:
+def page_soup(path):
+    """A page's article as a reader sees it: without the code cells (hidden behind their toggles)."""
     soup = BeautifulSoup(path.read_text(encoding="utf-8"), "html.parser")
     article = soup.find("article") or soup.body
-    return " ".join(article.get_text(" ").split())
+    for code in article.select("div.cell_input, details.hide"):
+        code.decompose()
+    return article
+
+
+def article_text(path) -> str:
+    return " ".join(page_soup(path).get_text(" ").split())
 
 
 def shown_statuses(html) -> dict:
@@ -65,8 +74,42 @@ def shown_statuses(html) -> dict:
     return statuses
 
 
-def sentences(text):
-    return re.split(r"(?<=[.;])\s+", text)
+#: A mention of one or more profiles: "profile 3", "profiles 2 and 3", "profiles 1, 2 and 3".
+MENTION = re.compile(r"\bprofiles? (\d)((?:(?:, | and )\d)*)")
+
+#: Regime words of a loose claim.
+REGIME = re.compile("|".join(map(re.escape, LOOSE)))
+
+
+def mentioned(match) -> list[int]:
+    return [int(match.group(1)), *map(int, re.findall(r"\d", match.group(2)))]
+
+
+def block_problems(page, block: str, statuses: dict) -> list[str]:
+    """Claims of one paragraph or list item that contradict ``statuses``.
+
+    A canonical claim "profile N (regime)" is checked as it stands; any other
+    regime word is about the profiles mentioned last before it, in its
+    sentence or, failing that, in the paragraph's earlier sentences.
+    """
+    problems, last = [], []
+    for sentence in re.split(r"(?<=\.)\s+", block):
+        for profile, words in CLAIM.findall(sentence):
+            if REGIME_WORDS[statuses[int(profile)]] != words:
+                problems.append(f"{page}: profile {profile} is {statuses[int(profile)]}, the page says "
+                                f"{words!r}: {sentence[:200]}")
+        spoken = CLAIM.sub("", sentence).replace("no fixed point", "")
+        for regime in REGIME.finditer(spoken):
+            before = [m for m in MENTION.finditer(spoken) if m.start() < regime.start()]
+            profiles = mentioned(before[-1]) if before else last
+            for profile in profiles:
+                if statuses[profile] != LOOSE[regime.group(0)]:
+                    problems.append(f"{page}: profile {profile} is {statuses[profile]}, the page calls it "
+                                    f"{regime.group(0)!r}: {sentence[:200]}")
+        found = list(MENTION.finditer(spoken))
+        if found:
+            last = mentioned(found[-1])
+    return problems
 
 
 def claim_problems(html) -> list[str]:
@@ -77,28 +120,19 @@ def claim_problems(html) -> list[str]:
         path = html / page
         if not path.is_file():
             continue
-        text = article_text(path)
-        for sentence in sentences(text):
-            claims = CLAIM.findall(sentence)
-            for profile, words in claims:
-                if REGIME_WORDS[statuses[int(profile)]] != words:
-                    problems.append(f"{page}: profile {profile} is {statuses[int(profile)]}, the page says "
-                                    f"{words!r}: {sentence[:200]}")
-            profiles = set(re.findall(r"profile (\d)", sentence))
-            if claims or len(profiles) != 1:
-                continue
-            (profile,) = profiles
-            for words, status in LOOSE.items():
-                spoken = sentence.replace("no fixed point", "")
-                if words in spoken and statuses[int(profile)] != status:
-                    problems.append(f"{page}: profile {profile} is {statuses[int(profile)]}, the page calls it "
-                                    f"{words!r}: {sentence[:200]}")
-        if "not calibrated to the paper" in text:
-            for sentence in sentences(text):
+        article = page_soup(path)
+        text = " ".join(article.get_text(" ").split())
+        banner = " ".join(" ".join(b.get_text(" ").split()) for b in article.select("div.vehicle-banner"))
+        flags = [" ".join(t.get_text().split()) for t in article.select("div.model-status p.admonition-title")]
+        for block in article.select("p, li"):
+            problems += block_problems(page, " ".join(block.get_text(" ").split()), statuses)
+        sentences = re.split(r"(?<=[.;])\s+", text)
+        if "not calibrated to the paper" in banner:
+            for sentence in sentences:
                 if TARGET_CLAIM.search(sentence):
                     problems.append(f"{page}: a calibration target of a vehicle not calibrated to the paper: "
                                     f"{sentence[:200]}")
-        if re.search(r"\bExtrapolated\b", text) and "outside the life curve" not in text:
+        if "Extrapolated" in flags and "outside the life curve" not in text:
             problems.append(f"{page}: flags an extrapolated result without saying it lies outside the life curve")
     return problems
 
