@@ -35,7 +35,7 @@ PAGES = [f"book/{name}.html" for name in (
     "driver_variability", "design", "errata_effects", "example", "provenance", "your_vehicle")]
 
 #: "profile N (regime)", as regime_claim writes it.
-CLAIM = re.compile(r"profile (\d) \((" + "|".join(map(re.escape, REGIME_WORDS.values())) + r")\)")
+CLAIM = re.compile(r"[Pp]rofile (\d) \((" + "|".join(map(re.escape, REGIME_WORDS.values())) + r")\)")
 
 #: Words that call a launch's regime, and the status they claim.
 LOOSE = {"fixed point": "fixed_point", "release-limited": "release_limited", "release limited": "release_limited"}
@@ -75,7 +75,7 @@ def shown_statuses(html) -> dict:
 
 
 #: A mention of one or more profiles: "profile 3", "profiles 2 and 3", "profiles 1, 2 and 3".
-MENTION = re.compile(r"\bprofiles? (\d)((?:(?:, | and )\d)*)")
+MENTION = re.compile(r"\b[Pp]rofiles? (\d)((?:(?:, | and )\d)*)")
 
 #: Regime words of a loose claim.
 REGIME = re.compile("|".join(map(re.escape, LOOSE)))

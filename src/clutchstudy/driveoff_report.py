@@ -125,6 +125,11 @@ def regime_claim(result) -> str:
     return f"{head}: zone {result.zone_duration:.2f} s, slip {result.slip_time:.2f} s"
 
 
+def capitalised(text: str) -> str:
+    """``text`` with its first letter upper-case, to open a sentence or a list item."""
+    return text[:1].upper() + text[1:]
+
+
 def regime_consequence(results) -> str:
     """What the profiles' regimes mean for their slip times against the paper's (one or two sentences)."""
     limited = [r.profile for r in results if r.status == "release_limited"]
@@ -138,10 +143,11 @@ def regime_consequence(results) -> str:
                          "differ slightly")
     if limited:
         names = " and ".join(f"profile {p}" for p in limited)
+        zones = "The zone of" if len(limited) == 1 else "The zones of"
         verb = "is" if len(limited) == 1 else "are"
-        sentences.append(f"{names[0].upper()}{names[1:]} {verb} set by the driver's shortest release instead, an input of the vehicle "
-                         "file rather than of the paper, so a gap to the paper's slip time there says more about "
-                         "that value than about the model")
+        sentences.append(f"{zones} {names} {verb} set by the driver's shortest release instead, an input of the "
+                         "vehicle file rather than of the paper, so a gap to the paper's slip time there says more "
+                         "about that value than about the model")
     return ". ".join(sentences) + "." if sentences else ""
 
 

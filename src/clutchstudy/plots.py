@@ -87,7 +87,7 @@ def plot_driveoff(df: pd.DataFrame, paper: Mapping | None = None, friction_area_
         to_specific = (lambda kJ: kJ * 1e3 / area, lambda e: e * area / 1e3)
         d.secondary_yaxis("right", functions=to_specific).set_ylabel("specific energy [J/cm²]")
         d.annotate(f"model: {energy_kJ[-1] * 1e3 / area:.1f} J/cm²", xy=(t[-1], energy_kJ[-1]),
-                   xytext=(-60, -30), textcoords="offset points", ha="right", fontsize=9,
+                   xytext=(-12, -48), textcoords="offset points", ha="right", fontsize=9,
                    color=MODEL_COLOURS[0], arrowprops=dict(arrowstyle="->", color=MODEL_COLOURS[0]),
                    bbox=dict(fc="white", ec="none", alpha=0.85))
 
