@@ -98,7 +98,8 @@ def block_problems(page, block: str, statuses: dict) -> list[str]:
             if REGIME_WORDS[statuses[int(profile)]] != words:
                 problems.append(f"{page}: profile {profile} is {statuses[int(profile)]}, the page says "
                                 f"{words!r}: {sentence[:200]}")
-        spoken = CLAIM.sub("", sentence).replace("no fixed point", "")
+        # "no fixed point" claims nothing; "the paper's fixed point" names the concept
+        spoken = re.sub(r"no fixed point|paper['’]s fixed point", "", CLAIM.sub("", sentence))
         for regime in REGIME.finditer(spoken):
             before = [m for m in MENTION.finditer(spoken) if m.start() < regime.start()]
             profiles = mentioned(before[-1]) if before else last
