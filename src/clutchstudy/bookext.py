@@ -291,6 +291,7 @@ def describe_images(app, doctree) -> None:
     a scale of 100 % leaves its size as it is.
     """
     from docutils import nodes
+    from sphinx import addnodes
 
     titles = list(doctree.findall(nodes.title))
     page_title = titles[0].astext() if titles else ""
@@ -300,7 +301,14 @@ def describe_images(app, doctree) -> None:
             while figure is not None and not isinstance(figure, nodes.figure):
                 figure = figure.parent
             captions = list(figure.findall(nodes.caption)) if figure is not None else []
-            text = " ".join(captions[0].astext().split()) if captions else f"Figure of the page {page_title}"
+            if captions:
+                caption = captions[0].deepcopy()
+                # a reference to another figure reads as its label until resolved: say what it is
+                for reference in list(caption.findall(addnodes.pending_xref)):
+                    reference.replace_self(nodes.Text("the figure referred to"))
+                text = " ".join(caption.astext().split())
+            else:
+                text = f"Figure of the page {page_title}"
             image["alt"] = text
         if not any(key in image for key in ("scale", "width", "height")):
             image["scale"] = 100
