@@ -31,8 +31,10 @@ def rerun_commands(html: Path) -> dict:
     for page in sorted((html / "book").glob("*.html")):
         soup = BeautifulSoup(page.read_text(encoding="utf-8"), "html.parser")
         for paragraph in soup.select("div.vehicle-banner p"):
-            if paragraph.get_text().startswith("Rerun this page") and paragraph.code:
-                commands[f"book/{page.name}"] = " ".join(paragraph.code.get_text().split())
+            codes = paragraph.find_all("code")
+            if paragraph.get_text().startswith("Rerun this page") and codes:
+                # the command is the paragraph's last code; the folder's description comes before it
+                commands[f"book/{page.name}"] = " ".join(codes[-1].get_text().split())
     return commands
 
 
