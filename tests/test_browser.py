@@ -137,15 +137,15 @@ PROBE = """<script>
       while ((node = walker.nextNode())) {
         var text = node.textContent, top = null, start = 0;
         for (var i = 0; i < text.length; i++) {
-          if (/[\s\u200b]/.test(text[i])) { top = null; start = i + 1; continue; }
+          if (/[\\s\\u200b]/.test(text[i])) { top = null; start = i + 1; continue; }
           var range = document.createRange();
           range.setStart(node, i);
           range.setEnd(node, i + 1);
           var rects = range.getClientRects();
           if (!rects.length) { continue; }
           var y = rects[0].top;
-          if (top !== null && Math.abs(y - top) > 2 && !/[-\/]/.test(text[i - 1])) {
-            var end = text.slice(i).search(/[\s\u200b]/);
+          if (top !== null && Math.abs(y - top) > 2 && !/[-\\/]/.test(text[i - 1])) {
+            var end = text.slice(i).search(/[\\s\\u200b]/);
             found.push(text.slice(start, end < 0 ? text.length : i + end));
           }
           top = y;
