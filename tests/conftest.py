@@ -53,6 +53,8 @@ def built_book_group(item) -> str | None:
         return "other vehicle's book"
     if "book_html" in names:
         return "reference book"
+    if "heavy_vehicle_book" in names:
+        return "heavy truck's book"
     return None
 
 
@@ -97,8 +99,9 @@ def book_html(tmp_path_factory):
 
 #: The vehicle of the "any truck" book: the reference truck as a program would write
 #: it (yaml.safe_dump: no comments, no `calibrated:` list, no `sources:`), with another
-#: name, mass and grade, in a folder of its own.
-USER_VEHICLE = {"name": "Test tractor, program-written", "mass": "40 t", "grade": "8 %"}
+#: name, mass and grade, in a folder of its own.  A light truck: it launches
+#: release-limited on all three profiles and ends its cycle cooler than it starts.
+USER_VEHICLE = {"name": "Test light truck, program-written", "mass": "20 t", "grade": "6 %"}
 
 #: The repository URL the "any truck" book is built with (no network: only shown as a link).
 USER_REPOSITORY = "https://github.com/example-owner/clutchstudy"
@@ -127,22 +130,10 @@ def user_vehicle_book(tmp_path_factory, committed_notebooks):
     holding :data:`EARLIER_OUTPUT`), so that the same build shows that a
     complete build replaces what was there.
     """
-    import yaml
-
     from clutchstudy.book import MARKER
-    from clutchstudy.vehicle import REFERENCE_LIFE_CURVE
 
-    document = yaml.safe_load((REPO_ROOT / "data/vehicles/reference-truck.yaml").read_text(encoding="utf-8"))
-    for key in ("calibrated", "sources"):
-        document.pop(key)
-    document["name"] = USER_VEHICLE["name"]
-    document["vehicle"]["mass"] = USER_VEHICLE["mass"]
-    document["road"]["grade"] = USER_VEHICLE["grade"]
-    # Absolute: the file lives far from the repository's life curve.
-    document["life"]["curve_file"] = str(REFERENCE_LIFE_CURVE)
     folder = tmp_path_factory.mktemp("elsewhere")
-    vehicle = folder / "test-tractor.yaml"
-    vehicle.write_text(yaml.safe_dump(document, sort_keys=False), encoding="utf-8")
+    vehicle = write_program_vehicle(folder, "light-truck", USER_VEHICLE)
     earlier = folder / "book"
     earlier.mkdir()
     (earlier / MARKER).write_text("written by clutchstudy book\n")
@@ -156,6 +147,40 @@ def user_vehicle_book(tmp_path_factory, committed_notebooks):
         if saved is not None:
             os.environ[REPOSITORY_ENV] = saved
     return vehicle, html
+
+
+#: The heavy truck of the page-claims test, written like :data:`USER_VEHICLE`: it mixes fixed
+#: points and a release-limited launch and heats its plate to about 240 °C.  Its book is a
+#: third build, too long for ``make test`` (``pytest -m extra_books`` builds it).
+HEAVY_VEHICLE = {"name": "Test heavy truck, program-written", "mass": "58 t", "grade": "10 %"}
+
+
+def write_program_vehicle(folder, stem, changes):
+    """The reference truck as ``yaml.safe_dump`` writes it (no comments, no ``calibrated:``, no ``sources:``),
+    with ``changes`` (name, mass, grade), as ``folder/stem.yaml``; returns the path."""
+    import yaml
+
+    from clutchstudy.vehicle import REFERENCE_LIFE_CURVE
+
+    document = yaml.safe_load((REPO_ROOT / "data/vehicles/reference-truck.yaml").read_text(encoding="utf-8"))
+    for key in ("calibrated", "sources"):
+        document.pop(key)
+    document["name"] = changes["name"]
+    document["vehicle"]["mass"] = changes["mass"]
+    document["road"]["grade"] = changes["grade"]
+    # Absolute: the file lives far from the repository's life curve.
+    document["life"]["curve_file"] = str(REFERENCE_LIFE_CURVE)
+    vehicle = folder / f"{stem}.yaml"
+    vehicle.write_text(yaml.safe_dump(document, sort_keys=False), encoding="utf-8")
+    return vehicle
+
+
+@pytest.fixture(scope="session")
+def heavy_vehicle_book(tmp_path_factory):
+    """The whole book built for :data:`HEAVY_VEHICLE`; returns (vehicle file, ``_build/html``)."""
+    folder = tmp_path_factory.mktemp("heavy")
+    vehicle = write_program_vehicle(folder, "heavy-truck", HEAVY_VEHICLE)
+    return vehicle, build_book(vehicle, out_dir=folder / "book", jobs=2)
 
 
 @pytest.fixture(params=["reference", "other vehicle"])

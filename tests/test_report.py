@@ -138,6 +138,11 @@ def test_banner_names_the_file_its_status_and_the_rerun_command(uncalibrated_fil
     assert f"papermill book/templates/driveoff.ipynb driveoff_2.ipynb -p vehicle_file {VEHICLE_FILE} -p profile 2" \
         in banner
     assert 'download="reference-truck.yaml" href="data:text/yaml;base64,' in banner
+    assert "from the book's folder" in banner
+    # a file parameter names the output by its stem: no folder in the output's name
+    assert report.rerun_command("compare.ipynb", "a.yaml", {"other_vehicle_file": "data/vehicles/medium-truck.yaml"}) \
+        == ("papermill book/templates/compare.ipynb compare_medium-truck.ipynb -p vehicle_file a.yaml "
+            "-p other_vehicle_file data/vehicles/medium-truck.yaml")
     other = report.vehicle_banner(str(uncalibrated_file), "life.ipynb")
     assert "plain-truck.yaml" in other and "not calibrated to the paper" in other
 
@@ -266,6 +271,11 @@ def test_figures(vehicle):
     assert report.placeholder_figure("nothing").axes[0].texts[0].get_text() == "nothing"
 
 
+def test_with_article():
+    assert [report.with_article(n) for n in ("8", "12", "11", "18.5", "80", "1", "110", "11,000", "0.8")] == \
+        ["an 8", "a 12", "an 11", "an 18.5", "an 80", "a 1", "a 110", "an 11,000", "a 0.8"]
+
+
 def test_format_value():
     assert report.format_value(171.99005) == "171.99"
     assert report.format_value(0.000787649) == "0.00078765"
@@ -299,7 +309,15 @@ def test_markdown_table():
 def test_markdown_table_writes_a_negative_zero_as_zero():
     frame = pd.DataFrame({"deviation [%]": [round(-0.004, 1), np.float64(-0.0), -0.1]})
     rows = report.markdown_table(frame, index=False).splitlines()[2:]
-    assert rows == ["| 0.0 |", "| 0.0 |", "| -0.1 |"]
+    assert rows == ["| 0 |", "| 0 |", "| -0.1 |"]
+
+
+def test_markdown_table_headings_in_words_numbers_at_engineering_precision():
+    frame = pd.DataFrame({"assumed_s": [2.0, 1339.255], "specific_energy_J_per_cm2": [np.nan, 561.894],
+                          "speed [rpm]": [None, 12891.3]})
+    lines = report.markdown_table(frame, index=False).splitlines()
+    assert lines[0] == "| assumed [s] | specific energy [J/cm²] | speed [rpm] |"
+    assert lines[2:] == ["| 2 | – | – |", "| 1339 | 561.9 | 12,891 |"]
 
 
 def test_markdown_table_breaks_long_words_only():

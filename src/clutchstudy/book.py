@@ -27,6 +27,7 @@ import json
 import multiprocessing
 import os
 import re
+import shlex
 import shutil
 import signal
 import subprocess
@@ -359,11 +360,22 @@ def execute_notebooks(notebooks, book_root, output_root, vehicle_file: str,
     return {nb.output: seconds[index] for index, nb in enumerate(notebooks)}
 
 
-def _provenance_file(folder: Path, vehicle_file, pages: dict, jobs: int, started: float) -> Path:
+def rebuild_command(vehicle_file=None, out_dir=None) -> str:
+    """The one command that rebuilds a whole book: ``clutchstudy book`` with the build's vehicle and output."""
+    words = ["clutchstudy", "book"]
+    if vehicle_file is not None:
+        words += ["--vehicle", shlex.quote(str(vehicle_file))]
+    if out_dir is not None:
+        words += ["--out", shlex.quote(str(out_dir))]
+    return " ".join(words)
+
+
+def _provenance_file(folder: Path, vehicle_file, pages: dict, jobs: int, started: float, command: str) -> Path:
     """Write the execution records the provenance page shows (:mod:`clutchstudy.bookext`); return the file."""
     path = folder / "provenance.json"
     path.write_text(json.dumps({"vehicle_file": str(vehicle_file), "pages": pages, "jobs": jobs,
-                                "wall_time_s": time.perf_counter() - started}), encoding="utf-8")
+                                "wall_time_s": time.perf_counter() - started, "command": command}),
+                    encoding="utf-8")
     return path
 
 
@@ -431,6 +443,61 @@ def build_html(book_root, path_output=None, label: str = "", provenance=None) ->
             f"{label}jupyter-book build of {book_root} failed{count}: {first.strip()}"
         )
     return path_output / "_build" / "html"
+
+
+#: The PDF of the whole book, written into the HTML folder (the introduction links to it).
+PDF_NAME = "clutchstudy.pdf"
+
+#: Debian's Chromium, which prints the PDF.
+CHROMIUM = "/usr/bin/chromium"
+
+
+def build_pdf(book_root=REPO_ROOT, html_dir=None) -> Path:
+    """Print the whole book into one PDF, offline: a single-page HTML build printed by headless Chromium.
+
+    The single page is built from the same sources as the HTML (the executed
+    notebooks, nothing executed) into a temporary folder; Chromium waits for
+    the equations to be typeset (virtual time) and prints it without the
+    browser's headers and footers.
+
+    Parameters
+    ----------
+    book_root : path-like
+        Folder holding ``_config.yml`` and ``_toc.yml``.
+    html_dir : path-like, optional
+        Where the PDF goes; default ``book_root/_build/html`` (beside the HTML book).
+
+    Returns
+    -------
+    pathlib.Path
+        The PDF, :data:`PDF_NAME`.
+
+    Raises
+    ------
+    BookBuildError
+        If the single-page build or Chromium fails, or Chromium is missing.
+    """
+    book_root = Path(book_root)
+    html_dir = Path(html_dir) if html_dir is not None else book_root / "_build" / "html"
+    if not Path(CHROMIUM).is_file():
+        raise BookBuildError(f"the PDF needs Debian's chromium ({CHROMIUM}): apt-get install chromium")
+    with tempfile.TemporaryDirectory(prefix="clutchstudy-pdf-") as scratch:
+        command = [sys.executable, "-c", "from jupyter_book.cli.main import main; main()", "build", str(book_root),
+                   "--all", "--builder", "singlehtml", "--path-output", scratch]
+        done = subprocess.run(command, capture_output=True, text=True)
+        page = Path(scratch) / "_build" / "singlehtml" / "index.html"
+        if done.returncode != 0 or not page.is_file():
+            raise BookBuildError(f"single-page build of {book_root} failed: {(done.stderr or done.stdout)[-500:]}")
+        target = html_dir / PDF_NAME
+        html_dir.mkdir(parents=True, exist_ok=True)
+        printed = subprocess.run(
+            [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+             "--disable-component-update", "--no-first-run", f"--user-data-dir={Path(scratch) / 'profile'}",
+             "--host-resolver-rules=MAP * ~NOTFOUND", "--virtual-time-budget=60000", "--no-pdf-header-footer",
+             f"--print-to-pdf={target}", page.as_uri()], capture_output=True, text=True, timeout=600)
+        if printed.returncode != 0 or not target.is_file():
+            raise BookBuildError(f"chromium could not print {page}: {printed.stderr[-500:]}")
+    return target
 
 
 def _validate_vehicle(path: Path) -> None:
@@ -588,6 +655,17 @@ def _stage_sources(staging: Path) -> None:
             shutil.copy2(source_path, staging / source)
 
 
+def _retitle(config: Path, vehicle_name: str) -> None:
+    """Give a staged book the title of its vehicle (site title, browser tab), in place.
+
+    The ``title:`` line of the staged ``_config.yml`` is replaced by a JSON
+    string, which YAML reads as written whatever characters the name holds.
+    """
+    title = json.dumps(f"Clutch energy and clutch life: {vehicle_name}", ensure_ascii=False)
+    text = config.read_text(encoding="utf-8")
+    config.write_text(re.sub(r"(?m)^title: .*$", lambda _: f"title: {title}", text, count=1), encoding="utf-8")
+
+
 def build_book(vehicle_file=None, out_dir=None, jobs: int = 2) -> Path:
     """Execute the book's notebooks for a vehicle and build the HTML book.
 
@@ -647,10 +725,14 @@ def build_book(vehicle_file=None, out_dir=None, jobs: int = 2) -> Path:
         staging = _new_work_folder(out_dir.parent, f".{out_dir.name}.staging-")
         try:
             _stage_sources(staging)
+            from .vehicle import load_vehicle
+
+            _retitle(staging / "_config.yml", load_vehicle(vehicle).name)
             started = time.perf_counter()
             pages = execute_notebooks(NOTEBOOKS, staging, staging, str(vehicle), jobs)
             (staging / "_build").mkdir(exist_ok=True)
-            records = _provenance_file(staging / "_build", vehicle, pages, jobs, started)
+            records = _provenance_file(staging / "_build", vehicle, pages, jobs, started,
+                                       rebuild_command(vehicle, out_dir))
             build_html(staging, label=f"vehicle file {vehicle}: ", provenance=records)
             # Swap: the previous output is removed only once the new one is complete.
             previous = out_dir.with_name(f".{out_dir.name}.previous")
@@ -684,7 +766,8 @@ def _build_reference(out_dir, jobs: int) -> Path:
                 target = REPO_ROOT / nb.output
                 target.parent.mkdir(parents=True, exist_ok=True)
                 os.replace(scratch / nb.output, target)
-            records = _provenance_file(scratch, REFERENCE_VEHICLE, pages, jobs, started)
+            records = _provenance_file(scratch, REFERENCE_VEHICLE, pages, jobs, started,
+                                       rebuild_command(out_dir=out_dir))
             if out_dir is None:
                 return build_html(REPO_ROOT, label=f"vehicle file {vehicle}: ", provenance=records)
             out_dir.mkdir(parents=True, exist_ok=True)

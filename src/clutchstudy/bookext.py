@@ -9,8 +9,12 @@ them (its ``source-read`` event replaces a marker line of the Markdown page):
   the executed notebooks: a figure whose caption begins "Counterpart of the
   paper's Fig. N" redraws Fig. N.
 * ``book/provenance.md``, marker ``% generated: provenance`` -- package version,
-  commit, build date and, for each computed page, the time it took to execute
+  commit, build date, the vehicle file (path and SHA-256), the command that
+  rebuilds the whole book and, for each computed page, the time it took to execute
   and the model statuses it reports.
+
+Every image is given alt text (its figure's caption) and a link to itself at
+full size (:func:`describe_images`).
 
 The repository's public URL is not written anywhere in the repository: the
 build reads it from the environment (:func:`repository_url`).  When it is
@@ -27,6 +31,7 @@ the committed notebooks) says that nothing was executed.
 from __future__ import annotations
 
 import datetime
+import hashlib
 import json
 import os
 import re
@@ -169,6 +174,29 @@ def repository_row(found: tuple[str, str] | None) -> str:
     return f"| repository | <{url}> (from {source}) |"
 
 
+def vehicle_row(book_folder: Path) -> str:
+    """The provenance table's vehicle row: the file the pages were executed for, its path and SHA-256.
+
+    The file is the one the executed notebooks name (their papermill
+    parameter ``vehicle_file``); a repository-relative path is shown as
+    written, an absolute one in full.
+    """
+    from .book import NOTEBOOKS, resolve_repo_path
+
+    executed = book_folder.parent / NOTEBOOKS[0].output
+    if not executed.is_file():
+        return "| vehicle | unknown: no executed notebook in this build |"
+    written = nbformat.read(executed, as_version=4).metadata.get("papermill", {}).get("parameters", {}).get(
+        "vehicle_file")
+    if not written:
+        return "| vehicle | unknown: the notebooks do not record their vehicle file |"
+    try:
+        digest = hashlib.sha256(resolve_repo_path(written).read_bytes()).hexdigest()
+    except OSError:
+        return f"| vehicle | `{written}` (not found by this build: no hash) |"
+    return f"| vehicle | `{written}`, SHA-256 `{digest}` |"
+
+
 def provenance_markdown(book_folder: Path, records: dict | None, now: datetime.datetime | None = None,
                         repository: tuple[str, str] | None = None) -> str:
     """The provenance page's body: version, commit, date, and per page its wall time and statuses.
@@ -201,13 +229,17 @@ def provenance_markdown(book_folder: Path, records: dict | None, now: datetime.d
         f"| commit | `{commit}`{dirty} |",
         f"| built | {now:%Y-%m-%d %H:%M} UTC |",
     ]
+    head.append(vehicle_row(book_folder))
     if records:
-        head.append(f"| vehicle file | `{Path(records['vehicle_file']).name}` |")
         # One short word per label: the labels' column is as narrow as its longest word allows.
         head.append(f"| executed | {len(records['pages'])} notebooks, in {records['wall_time_s']:.0f} s "
                     f"with {records['jobs']} workers |")
     else:
         head.append("| executed | no notebook in this build: the pages show the committed outputs |")
+    from .book import rebuild_command
+
+    command = (records or {}).get("command") or rebuild_command()
+    head.append(f"| rebuild | `{command}` (the whole book: every notebook executed, then the HTML) |")
     from .book import NOTEBOOKS
 
     rows = ["| page | wall time [s] | status |", "| --- | --- | --- |"]
@@ -248,8 +280,43 @@ def _repository_button(app, config):
     config.html_theme_options["use_repository_button"] = True
 
 
+def describe_images(app, doctree) -> None:
+    """Give every image of a page alt text and a link to itself at full size, in place.
+
+    Alt text: the caption of the figure the image is shown in (what it
+    shows, in words), else the page's title; an image's file name (Sphinx's
+    default) tells a reader nothing.  The link: an image shrunk into the
+    column (on a phone, a third of its size) opens at its own size when
+    tapped; Sphinx links an image to its full size when a scale is set, and
+    a scale of 100 % leaves its size as it is.
+    """
+    from docutils import nodes
+    from sphinx import addnodes
+
+    titles = list(doctree.findall(nodes.title))
+    page_title = titles[0].astext() if titles else ""
+    for image in doctree.findall(nodes.image):
+        if not image.get("alt"):
+            figure = image.parent
+            while figure is not None and not isinstance(figure, nodes.figure):
+                figure = figure.parent
+            captions = list(figure.findall(nodes.caption)) if figure is not None else []
+            if captions:
+                caption = captions[0].deepcopy()
+                # a reference to another figure reads as its label until resolved: say what it is
+                for reference in list(caption.findall(addnodes.pending_xref)):
+                    reference.replace_self(nodes.Text("the figure referred to"))
+                text = " ".join(caption.astext().split())
+            else:
+                text = f"Figure of the page {page_title}"
+            image["alt"] = text
+        if not any(key in image for key in ("scale", "width", "height")):
+            image["scale"] = 100
+
+
 def setup(app):
-    """Register the page generators and the repository button with Sphinx."""
+    """Register the page generators, the images' alt text and links, and the repository button with Sphinx."""
     app.connect("config-inited", _repository_button)
     app.connect("source-read", _source_read)
+    app.connect("doctree-read", describe_images)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

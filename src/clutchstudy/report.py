@@ -529,6 +529,17 @@ def format_value(value, digits=5):
     return f"{value:.{digits}g}"
 
 
+def with_article(number: str) -> str:
+    """A number as written, with the indefinite article its English reading takes: "an 8", "a 12", "an 11.5".
+
+    "an" before a number read with a vowel first: eight..., eighty..., eight
+    hundred..., eleven, eighteen, and eleven or eighteen thousand...
+    """
+    whole = number.lstrip("+").split(".")[0].replace(",", "")
+    vowel = whole.startswith("8") or (whole[:2] in ("11", "18") and len(whole) in (2, 5))
+    return f"{'an' if vowel else 'a'} {number}"
+
+
 #: Words longer than this get break opportunities in :func:`markdown_table`.
 LONG_WORD = 16
 _LONG_WORD = re.compile(r"\S{%d,}" % (LONG_WORD + 1))
@@ -539,17 +550,61 @@ def _breakable(text):
     return _LONG_WORD.sub(lambda m: re.sub(r"([/._])", "\\1\u200b", m.group(0)), text)
 
 
+#: Unit suffixes of snake_case column names and how a heading writes them, longest first.
+UNIT_SUFFIXES = {
+    "J_per_cm2": "J/cm²", "W_per_cm2": "W/cm²", "rad_s": "rad/s", "m_s2": "m/s²", "m_s": "m/s", "mm3": "mm³",
+    "m3": "m³", "cm2": "cm²", "Nm": "N m", "kNm": "kN m", "percent": "%", "pct": "%", "rpm": "rpm", "kW": "kW",
+    "W": "W", "kJ": "kJ", "J": "J", "MPa": "MPa", "kN": "kN", "N": "N", "C": "°C", "K": "K", "mm": "mm", "m": "m",
+    "kg": "kg", "t": "t", "h": "h", "s": "s",
+}
+
+#: Written in a table cell whose value is missing (None or NaN).
+MISSING = "–"
+
+#: Significant digits of a computed number in a table: what an engineer reads.
+TABLE_DIGITS = 4
+
+
+def heading(name) -> str:
+    """A column name as a table heading: snake_case in words, a unit suffix in brackets.
+
+    ``"assumed_s"`` -> ``"assumed [s]"``, ``"specific_energy_J_per_cm2"`` ->
+    ``"specific energy [J/cm²]"``; a name with spaces is kept as written.
+    """
+    name = str(name)
+    if " " in name or "_" not in name:
+        return name
+    for suffix, unit in UNIT_SUFFIXES.items():
+        if name.endswith("_" + suffix):
+            return f"{name[:-len(suffix) - 1].replace('_', ' ')} [{unit}]"
+    return name.replace("_", " ")
+
+
+def table_cell(value) -> str:
+    """A table cell as the book prints it: floats at :data:`TABLE_DIGITS` significant digits, missing as –."""
+    if value is None or value is pd.NA or (isinstance(value, (float, np.floating)) and np.isnan(value)):
+        return MISSING
+    if isinstance(value, (float, np.floating)):
+        if value == 0.0:
+            return "0"  # never -0
+        return format_value(float(value), TABLE_DIGITS) if np.isfinite(value) else str(value)
+    return str(value)
+
+
 def markdown_table(frame: pd.DataFrame, index=True) -> str:
-    """A DataFrame as a Markdown pipe table (the book renders it with wrapping cells).
+    """A DataFrame as a Markdown pipe table (the book renders it in a box of its own that scrolls sideways).
 
     The index levels become the first columns when ``index`` is true; a
-    MultiIndex level repeats its label only where it changes.  Cells are
-    written with ``str`` (a negative zero as 0.0); a ``|`` inside a cell is escaped, HTML outside code
-    spans is shown as text (``<`` as an entity) (a name or a column from a vehicle file cannot add markup to the page), control
-    characters are written as escapes (:func:`clutchstudy.units.printable`), and words longer
-    than :data:`LONG_WORD` characters may break after '/', '.' and '_'
-    (zero-width spaces), so that paths and dotted keys do not widen the table
-    beyond the page.
+    MultiIndex level repeats its label only where it changes.  Headings are
+    written in words (:func:`heading`); cells by :func:`table_cell` (numbers at
+    engineering precision, a missing value as –); a ``|`` inside a cell is
+    escaped, HTML outside code spans is shown as text (``<`` as an entity: a
+    name or a column from a vehicle file cannot add markup to the page),
+    control characters are written as escapes
+    (:func:`clutchstudy.units.printable`), and words longer than
+    :data:`LONG_WORD` characters may break after '/', '.' and '_' (zero-width
+    spaces), so that paths and dotted keys do not widen the table beyond the
+    page.
     """
     columns = list(frame.columns)
     rows = []
@@ -567,11 +622,9 @@ def markdown_table(frame: pd.DataFrame, index=True) -> str:
         rows = [list(values) for values in frame.itertuples(index=False)]
 
     def cell(value):
-        if isinstance(value, float) and value == 0.0:
-            value = 0.0  # a deviation that rounds to zero reads 0.0, never -0.0
-        return _breakable(_no_html(printable(str(value).replace("\n", " "))).replace("|", "\\|"))
+        return _breakable(_no_html(printable(table_cell(value).replace("\n", " "))).replace("|", "\\|"))
 
-    lines = ["| " + " | ".join(cell(c) for c in columns) + " |",
+    lines = ["| " + " | ".join(cell(heading(c)) for c in columns) + " |",
              "| " + " | ".join("---" for _ in columns) + " |"]
     lines += ["| " + " | ".join(cell(v) for v in row) + " |" for row in rows]
     return "\n".join(lines)
@@ -714,10 +767,21 @@ def data_uri_link(content: str | bytes, filename: str, label: str, mime: str = "
     return f'<a download="{html.escape(filename)}" href="data:{mime};base64,{payload}">{html.escape(label)}</a>'
 
 
+#: Where a page's rerun command runs: the folder that holds the book's ``_config.yml`` and ``book/templates``.
+RERUN_FOLDER = ("the book's folder (the repository for the reference truck's book, the `--out` folder of "
+                "`clutchstudy book` for another vehicle's)")
+
+
 def rerun_command(template: str, vehicle_file: str, parameters: dict | None = None) -> str:
-    """The papermill command that reruns one page: its template, for a vehicle file, with its parameters."""
+    """The papermill command that reruns one page, run from :data:`RERUN_FOLDER`.
+
+    Its template, for a vehicle file, with its parameters; the executed
+    notebook is written into that folder, named for the template and the
+    parameters' values (a file parameter by its file's stem, so that the name
+    has no folder in it).
+    """
     stem = Path(template).stem
-    suffix = "".join(f"_{v}" for v in (parameters or {}).values())
+    suffix = "".join(f"_{Path(str(v)).stem}" for v in (parameters or {}).values())
     args = "".join(f" -p {k} {v}" for k, v in (parameters or {}).items())
     return (f"papermill book/templates/{Path(template).name} {stem}{suffix}.ipynb "
             f"-p vehicle_file {vehicle_file}{args}")
@@ -757,8 +821,10 @@ def vehicle_banner(vehicle_file, template: str, parameters: dict | None = None) 
                              "text/yaml")
     return (f":::{{admonition}} Vehicle: {markdown_text(vehicle.name)}\n:class: note vehicle-banner\n"
             f"Computed for the vehicle file {markdown_code(path.name)} ({download}): "
-            f"{vehicle.body.mass / 1000:.4g} t on a {vehicle.road.grade * 100:.4g} % grade; {status}.\n\n"
-            f"Rerun this page: {markdown_code(rerun_command(template, vehicle_file, parameters))}\n:::")
+            f"{vehicle.body.mass / 1000:.4g} t on {with_article(f'{vehicle.road.grade * 100:.4g}')} % grade; "
+            f"{status}.\n\n"
+            f"Rerun this page, from {RERUN_FOLDER}: "
+            f"{markdown_code(rerun_command(template, vehicle_file, parameters))}\n:::")
 
 
 def show_banner(vehicle_file, template: str, parameters: dict | None = None) -> None:
@@ -978,10 +1044,15 @@ def recorded(value):
 
 
 def glue(name: str, value, display: bool = True) -> None:
-    """``myst_nb.glue`` of :func:`recorded` ``value``: what every page uses to put a number in its text."""
+    """``myst_nb.glue`` of :func:`recorded` ``value``: what every page uses to put a number in its text.
+
+    A matplotlib figure is glued as a :class:`~clutchstudy.figures.ColumnFigure`: drawn for the book's column.
+    """
     from myst_nb import glue as myst_glue
 
-    myst_glue(name, recorded(value), display=display)
+    from .figures import ColumnFigure
+
+    myst_glue(name, ColumnFigure(value) if isinstance(value, Figure) else recorded(value), display=display)
 
 
 def glue_figure(key: str, fig: Figure, name: str) -> None:

@@ -1,0 +1,158 @@
+"""Every page's sentences about a result agree with the statuses the book shows.
+
+The test reads each built page's text, as a reader would, and checks its
+claims against what the book itself shows elsewhere:
+
+* **Regimes.** Each drive-off page shows its launch's status in its first
+  table (fixed point, release limited, ...).  A claim "profile N (regime)",
+  the form :func:`clutchstudy.driveoff_report.regime_claim` writes, must name
+  that status; so must any other "fixed point" or "release-limited", for the
+  profiles mentioned last before it in its paragraph.
+* **Calibrated or predicted.** A page whose banner says the vehicle is not
+  calibrated to the paper must not call any of its numbers a calibration
+  target.
+* **Extrapolated.** A page that flags a result as extrapolated (a model-status
+  admonition) says in words that it lies outside the life curve.
+
+The text is the article's as a reader sees it, without the code cells.
+* **Another vehicle's book is about that vehicle**: none of its pages names
+  the reference truck or its laden mass.
+
+For the reference book, the "any truck" book (``conftest.user_vehicle_book``, a
+``yaml.safe_dump`` copy) and a light and a heavy truck
+(``conftest.claims_vehicle_book``).
+"""
+import re
+
+import pytest
+from bs4 import BeautifulSoup
+
+from clutchstudy.driveoff_report import REGIME_WORDS
+
+PAGES = [f"book/{name}.html" for name in (
+    "intro", "model", "reference_truck", "pedal", "driver_zone", "driveoff_profile_1", "driveoff_profile_2",
+    "driveoff_profile_3", "thermal", "life", "experiment", "table1", "compare", "sensitivity",
+    "driver_variability", "design", "errata_effects", "example", "provenance", "your_vehicle")]
+
+#: "profile N (regime)", as regime_claim writes it.
+CLAIM = re.compile(r"[Pp]rofile (\d) \((" + "|".join(map(re.escape, REGIME_WORDS.values())) + r")\)")
+
+#: Words that call a launch's regime, and the status they claim.
+LOOSE = {"fixed point": "fixed_point", "release-limited": "release_limited", "release limited": "release_limited"}
+
+#: Sentences that call a number a calibration target (not "no calibration target", not the explanation of the term).
+TARGET_CLAIM = re.compile(r"\b(?:is|are) (?:a |its |their )?\**calibration targets?\b|calibration targets within")
+
+REFERENCE_WORDS = ("Reference 6x4 heavy truck", "51.9 t")
+
+
+def page_soup(path):
+    """A page's article as a reader sees it: without the code cells (hidden behind their toggles)."""
+    soup = BeautifulSoup(path.read_text(encoding="utf-8"), "html.parser")
+    article = soup.find("article") or soup.body
+    for code in article.select("div.cell_input, details.hide"):
+        code.decompose()
+    return article
+
+
+def article_text(path) -> str:
+    return " ".join(page_soup(path).get_text(" ").split())
+
+
+def shown_statuses(html) -> dict:
+    """Each profile's drive-off status as its page's first table shows it ("release limited" -> release_limited)."""
+    statuses = {}
+    for profile in (1, 2, 3):
+        soup = BeautifulSoup((html / f"book/driveoff_profile_{profile}.html").read_text(encoding="utf-8"),
+                             "html.parser")
+        for row in soup.find_all("tr"):
+            cells = [" ".join(cell.get_text(" ").split()) for cell in row.find_all(["td", "th"])]
+            if cells and cells[0] == "status":
+                statuses[profile] = cells[2].replace(" ", "_")
+                break
+    assert sorted(statuses) == [1, 2, 3], "every drive-off page shows its status"
+    return statuses
+
+
+#: A mention of one or more profiles: "profile 3", "profiles 2 and 3", "profiles 1, 2 and 3".
+MENTION = re.compile(r"\b[Pp]rofiles? (\d)((?:(?:, | and )\d)*)")
+
+#: Regime words of a loose claim.
+REGIME = re.compile("|".join(map(re.escape, LOOSE)))
+
+
+def mentioned(match) -> list[int]:
+    return [int(match.group(1)), *map(int, re.findall(r"\d", match.group(2)))]
+
+
+def block_problems(page, block: str, statuses: dict) -> list[str]:
+    """Claims of one paragraph or list item that contradict ``statuses``.
+
+    A canonical claim "profile N (regime)" is checked as it stands; any other
+    regime word is about the profiles mentioned last before it, in its
+    sentence or, failing that, in the paragraph's earlier sentences.
+    """
+    problems, last = [], []
+    for sentence in re.split(r"(?<=\.)\s+", block):
+        for profile, words in CLAIM.findall(sentence):
+            if REGIME_WORDS[statuses[int(profile)]] != words:
+                problems.append(f"{page}: profile {profile} is {statuses[int(profile)]}, the page says "
+                                f"{words!r}: {sentence[:200]}")
+        # "no fixed point" claims nothing; "the paper's fixed point" names the concept
+        spoken = re.sub(r"no fixed point|paper['’]s fixed point", "", CLAIM.sub("", sentence))
+        for regime in REGIME.finditer(spoken):
+            before = [m for m in MENTION.finditer(spoken) if m.start() < regime.start()]
+            profiles = mentioned(before[-1]) if before else last
+            for profile in profiles:
+                if statuses[profile] != LOOSE[regime.group(0)]:
+                    problems.append(f"{page}: profile {profile} is {statuses[profile]}, the page calls it "
+                                    f"{regime.group(0)!r}: {sentence[:200]}")
+        found = list(MENTION.finditer(spoken))
+        if found:
+            last = mentioned(found[-1])
+    return problems
+
+
+def claim_problems(html) -> list[str]:
+    """Every sentence of the book's pages that contradicts a status the book shows."""
+    statuses = shown_statuses(html)
+    problems = []
+    for page in PAGES:
+        path = html / page
+        if not path.is_file():
+            continue
+        article = page_soup(path)
+        text = " ".join(article.get_text(" ").split())
+        banner = " ".join(" ".join(b.get_text(" ").split()) for b in article.select("div.vehicle-banner"))
+        flags = [" ".join(t.get_text().split()) for t in article.select("div.model-status p.admonition-title")]
+        for block in article.select("p, li"):
+            problems += block_problems(page, " ".join(block.get_text(" ").split()), statuses)
+        sentences = re.split(r"(?<=[.;])\s+", text)
+        if "not calibrated to the paper" in banner:
+            for sentence in sentences:
+                if TARGET_CLAIM.search(sentence):
+                    problems.append(f"{page}: a calibration target of a vehicle not calibrated to the paper: "
+                                    f"{sentence[:200]}")
+        if "Extrapolated" in flags and "outside the life curve" not in text:
+            problems.append(f"{page}: flags an extrapolated result without saying it lies outside the life curve")
+    return problems
+
+
+def test_reference_book_claims_agree_with_its_statuses(book_html):
+    assert claim_problems(book_html) == []
+
+
+def other_truck_problems(html) -> list:
+    """False claims of another truck's book, and the reference truck's words or values in it."""
+    found = [(page, words) for page in PAGES if (html / page).is_file()
+             for words in REFERENCE_WORDS if words in article_text(html / page)]
+    return claim_problems(html) + found
+
+
+def test_light_truck_book_claims_agree_and_name_no_reference_value(user_vehicle_book):
+    assert other_truck_problems(user_vehicle_book[1]) == []
+
+
+@pytest.mark.extra_books
+def test_heavy_truck_book_claims_agree_and_name_no_reference_value(heavy_vehicle_book):
+    assert other_truck_problems(heavy_vehicle_book[1]) == []
