@@ -402,7 +402,7 @@ def _curve_reference(vehicle_file, curve_file) -> str:
 
 
 def curve_pointer_text(text, vehicle_file, curve_file) -> str:
-    """``text`` of the vehicle file with ``life.curve_file`` set to ``curve_file`` (see :func:`_curve_reference`).
+    """``text`` of the vehicle file with ``life.curve_file`` set to ``curve_file`` (``reference`` or a relative path).
 
     Raises
     ------

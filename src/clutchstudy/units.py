@@ -71,7 +71,7 @@ def printable(text) -> str:
     of an ANSI escape sequence, a newline, bidirectional overrides) written as its escape (``\\x1b``).
 
     For text a vehicle file brings (its name, its notes) printed in a terminal
-    or put into the book; messages quote values with :func:`shown`, whose
+    or put into the book; messages quote values with ``shown``, whose
     ``repr`` escapes them already.
     """
     return "".join(c if c.isprintable() else c.encode("unicode_escape").decode("ascii") for c in str(text))
