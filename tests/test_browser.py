@@ -1,39 +1,33 @@
 """The built book works in a real browser, offline: headless Chromium.
 
-How Chromium is driven without a browser-automation dependency: for each page
-the test writes a probe copy next to it (``<page>.probe.html``, so relative
-URLs still resolve) with a small script injected at the top of ``<head>``.
-The script records uncaught errors, failed resource loads and
-``console.error`` calls from the start of the page; after the ``load`` event
-and MathJax's first typesetting (``MathJax.startup.promise``) it writes a JSON
-report (images, math, fetched resources, errors) into a ``<pre>`` element.
-``chromium --headless --dump-dom --virtual-time-budget=...`` prints the final
-DOM, from which the test reads the report.  Chromium's own console log
-(``--enable-logging=stderr``) is checked as a second witness, and DNS is
-disabled (``--host-resolver-rules``) so that any remote request would fail
-and be reported.  The probe measures horizontal
-overflow: the page scrolling sideways, any element of the article reaching
-past the window's right edge (unless inside a box that scrolls), and any
-element of the article that scrolls sideways inside itself other than a
-table's or a displayed equation's own box.  It also finds words and numbers of tables split across
+One Chromium process per test module, driven over the DevTools protocol on
+a pipe (:mod:`chromium`, no browser-automation package), opens every page of
+the reference book and of another vehicle's book
+(``conftest.user_vehicle_book``) 1280 px wide and as a 390 px phone (mobile
+viewport, device pixel ratio 3).  A probe script, run before the page's own,
+records uncaught errors, failed resource loads and ``console.error`` calls
+from the start; after the ``load`` event and MathJax's first typesetting
+(``MathJax.startup.promise``) it reports images, math, fetched resources and
+errors.  Chromium's own log of the page is checked as a second witness, and
+every host name is unresolvable, so that any remote request would fail and
+be reported.  The probe measures horizontal overflow: the page scrolling
+sideways, any element of the article reaching past the window's right edge
+(unless inside a box that scrolls), and any element of the article that
+scrolls sideways inside itself other than a table's or a displayed
+equation's own box.  It also finds words and numbers of tables split across
 lines, and reads each figure's alt text, link and shown size; the test
 computes its smallest text on screen from the size the PNG records
 (:mod:`clutchstudy.figures`) and sets it against the body's small print.
-Every page is opened 1280 px and 390 px wide.  Every page of
-the reference book and of another vehicle's book (``conftest.user_vehicle_book``)
-is opened.  Screenshots of the unmodified pages go to ``_build/screenshots/``.
+``python tests/chromium.py`` photographs pages for a human look.
 """
 import json
 import os
 import re
-import subprocess
-from html import unescape
 
 import pytest
 
+from chromium import CHROMIUM, Browser
 from clutchstudy.book import REPO_ROOT
-
-CHROMIUM = "/usr/bin/chromium"
 
 #: Least number of images and of equations of some pages (path in the HTML build);
 #: every other page of the book is opened too, with no least number.
@@ -72,12 +66,8 @@ def book_pages():
 
 PAGES = book_pages()
 
-SCREENSHOTS = REPO_ROOT / "_build" / "screenshots"
-
-#: Virtual time Chromium grants a page to load and typeset, ms.
-TIME_BUDGET_MS = 20000
-
-PROBE = """<script>
+#: Run in every page before its own scripts; ``window.probeReport`` is a promise of the report (JSON text).
+PROBE = """
 (function () {
   var probe = {errors: [], failedLoads: []};
   window.addEventListener("error", function (event) {
@@ -184,92 +174,40 @@ PROBE = """<script>
       errors: probe.errors,
       failedLoads: probe.failedLoads
     };
-    var pre = document.createElement("pre");
-    pre.id = "probe-result";
-    pre.textContent = JSON.stringify(result);
-    document.body.appendChild(pre);
-    if (window.parent !== window) {
-      window.parent.postMessage(pre.textContent, "*");  // a narrow window's frame (probe_page)
-    }
+    return JSON.stringify(result);
   }
-  window.addEventListener("load", function () {
-    var typeset = window.MathJax && window.MathJax.startup && window.MathJax.startup.promise;
-    Promise.resolve(typeset).then(report, function (e) {
-      probe.errors.push("MathJax: " + e);
-      report();
+  window.probeReport = new Promise(function (resolve) {
+    window.addEventListener("load", function () {
+      var typeset = window.MathJax && window.MathJax.startup && window.MathJax.startup.promise;
+      Promise.resolve(typeset).then(function () { resolve(report()); }, function (e) {
+        probe.errors.push("MathJax: " + e);
+        resolve(report());
+      });
     });
   });
 })();
-</script>"""
-
-
-def chromium(*args, profile):
-    """Run headless Chromium; return (stdout, stderr)."""
-    command = [
-        CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu",
-        "--disable-background-networking", "--disable-component-update",
-        "--disable-sync", "--no-first-run", f"--user-data-dir={profile}",
-        "--host-resolver-rules=MAP * ~NOTFOUND",
-        "--enable-logging=stderr", "--v=0",
-        f"--virtual-time-budget={TIME_BUDGET_MS}", *args,
-    ]
-    done = subprocess.run(command, capture_output=True, text=True, timeout=120)
-    assert done.returncode == 0, done.stderr[-2000:]
-    return done.stdout, done.stderr
+"""
 
 
 @pytest.fixture(scope="module")
-def browser():
+def browser(tmp_path_factory):
+    """One headless Chromium, with an empty profile of its own, for every page of the module."""
     if not os.path.exists(CHROMIUM):
         if os.environ.get("CI") == "true":
             pytest.fail(f"{CHROMIUM} is missing; CI must install chromium")
         pytest.skip(f"{CHROMIUM} not installed (apt-get install chromium)")
-    return CHROMIUM
+    with Browser(tmp_path_factory.mktemp("chromium-profile")) as running:
+        yield running
 
 
-@pytest.fixture(scope="module")
-def profile(tmp_path_factory):
-    """One Chromium profile for every page: a fresh profile costs seconds per start."""
-    return tmp_path_factory.mktemp("chromium-profile")
-
-
-#: Chromium's least window width, px: a narrower page is opened in a frame that wide (:data:`FRAME`).
-LEAST_WINDOW = 500
-
-#: A page that shows the probe copy in a frame ``{width}`` px wide and writes the report the frame posts.
-FRAME = """<!DOCTYPE html><html><body style="margin:0">
-<iframe src="{src}" style="border:0;width:{width}px;height:900px"></iframe>
-<script>window.addEventListener("message", function (event) {{
-  var pre = document.createElement("pre"); pre.id = "probe-result"; pre.textContent = event.data;
-  document.body.appendChild(pre);
-}});</script></body></html>"""
-
-
-def probe_page(page, profile, width=COLUMN_TEXT_WIDTH):
-    """Open a probe copy of ``page`` in a window ``width`` px wide; return its report and Chromium's console lines.
-
-    Below :data:`LEAST_WINDOW` the copy is shown in a frame of that width
-    inside a wider window: the frame is the page's viewport (its media
-    queries, its layout) as a phone's screen would be.
-    """
-    html = page.read_text()
-    probe_copy = page.with_name(page.stem + ".probe.html")
-    probe_copy.write_text(html.replace("<head>", "<head>" + PROBE, 1))
-    frame = page.with_name(page.stem + ".frame.html")
-    opened = probe_copy
-    if width < LEAST_WINDOW:
-        frame.write_text(FRAME.format(src=probe_copy.name, width=width))
-        opened = frame
+def probe_page(page, browser, width=COLUMN_TEXT_WIDTH):
+    """Open ``page`` in a window ``width`` px wide (a phone's below 600 px); return its report and console lines."""
+    opened = browser.open(page.as_uri(), width, before_load=PROBE)
     try:
-        dom, log = chromium("--dump-dom", f"--window-size={max(width, LEAST_WINDOW)},900", opened.as_uri(),
-                            profile=profile)
+        report = json.loads(opened.evaluate("window.probeReport"))
+        return report, browser.collect_console(opened)
     finally:
-        probe_copy.unlink()
-        frame.unlink(missing_ok=True)
-    found = re.search(r'<pre id="probe-result"[^>]*>(.*?)</pre>', dom, re.S)
-    assert found, f"{page.name}: the probe did not report (page never finished loading?)"
-    console = [line for line in log.splitlines() if ":CONSOLE" in line]
-    return json.loads(unescape(found.group(1))), console
+        opened.close()
 
 
 def figure_text(image, small_print, width):
@@ -310,9 +248,9 @@ MEASURED = {}
 
 @pytest.mark.parametrize("width", WIDTHS)
 @pytest.mark.parametrize("path", PAGES)
-def test_page_renders_offline_without_overflow(browser, built_book, profile, path, width):
+def test_page_renders_offline_without_overflow(browser, built_book, path, width):
     min_images, min_math = EXPECTED.get(path, (0, 0))
-    report, console = probe_page(built_book / path, profile, width)
+    report, console = probe_page(built_book / path, browser, width)
 
     assert report["overflow"] == [], f"{path} overflows at {width} px"
     assert report["splitWords"] == [], f"{path}: words or numbers of a table split across lines at {width} px"
@@ -322,7 +260,7 @@ def test_page_renders_offline_without_overflow(browser, built_book, profile, pat
 
     assert report["errors"] == [] and report["failedLoads"] == []
     problems = [line for line in console
-                if re.search(r"Uncaught|Error|Failed|Refused|blocked", line)]
+                if re.match(r"Uncaught|error:", line) or re.search(r"Error|Failed|Refused|blocked", line)]
     assert problems == []
 
     remote = [url for url in report["resources"] if not url.startswith("file:")]
@@ -337,19 +275,3 @@ def test_page_renders_offline_without_overflow(browser, built_book, profile, pat
         assert report["unrenderedMath"] == 0
         assert report["mjxContainers"] >= report["mathElements"]
     assert not report["rawTeX"], "TeX source visible on the page"
-
-
-#: Pages photographed for a human look (every page is probed above).
-SCREENSHOT_PAGES = ["index.html", "book/intro.html", "book/model.html", "book/reference_truck.html",
-                    "book/driveoff_profile_1.html", "book/thermal.html", "book/table1.html", "book/example.html",
-                    "book/concordance.html", "book/provenance.html", "book/api.html", "book/bibliography.html"]
-
-
-@pytest.mark.parametrize("path", SCREENSHOT_PAGES)
-def test_screenshot(browser, book_html, profile, path):
-    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
-    target = SCREENSHOTS / (path.replace("/", "_").removesuffix(".html") + ".png")
-    target.unlink(missing_ok=True)
-    chromium(f"--screenshot={target}", "--window-size=1280,900", "--hide-scrollbars",
-             (book_html / path).as_uri(), profile=profile)
-    assert target.stat().st_size > 10_000  # a rendered page, not a blank one
