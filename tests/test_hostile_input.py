@@ -109,8 +109,10 @@ def run_fresh(start_up, folder, *argv, env=None, bound=HANG_BOUND):
     bound += 2 * start_up
     start = time.monotonic()
     try:
+        # read back in the encoding the command was told to write
         done = subprocess.run([sys.executable, "-m", "clutchstudy", *map(str, argv)], cwd=folder,
-                              env=environment, capture_output=True, text=True, timeout=bound)
+                              env=environment, capture_output=True, timeout=bound,
+                              encoding=environment.get("PYTHONIOENCODING", "utf-8"))
     except subprocess.TimeoutExpired:
         pytest.fail(f"clutchstudy {' '.join(map(str, argv))}: still running after {bound:.0f} s (a hang)")
     return Outcome(done.returncode, done.stdout, done.stderr, time.monotonic() - start)

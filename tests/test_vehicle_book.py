@@ -12,6 +12,7 @@ import pytest
 
 from clutchstudy.book import NOTEBOOKS, REPO_ROOT
 from clutchstudy.driveoff import simulate_driveoff
+from clutchstudy.report import with_article
 from clutchstudy.vehicle import load_vehicle
 
 from conftest import USER_VEHICLE
@@ -67,9 +68,11 @@ def test_no_page_states_the_reference_truck(pages):
 
 
 def test_pages_state_this_vehicle(user_vehicle_book, pages):
+    mass, grade = USER_VEHICLE["mass"].split()[0], USER_VEHICLE["grade"].split()[0]
     for profile in (1, 2, 3):
         text = visible_text(pages[f"book/driveoff_profile_{profile}.html"])
-        assert f"{USER_VEHICLE['name']} ( 40 t) from rest on a 8 % grade" in text.replace("(40", "( 40")
+        assert (f"{USER_VEHICLE['name']} ( {mass} t) from rest on {with_article(grade)} % grade"
+                in text.replace(f"({mass}", f"( {mass}"))
     intro = visible_text(pages["book/intro.html"])
     assert f"computed for {USER_VEHICLE['name']}" in intro
     assert "not calibrated to the paper" in intro
@@ -89,11 +92,11 @@ def test_the_numbers_are_this_vehicles(user_vehicle_book, pages):
 
 
 def test_provenance_page_shows_commit_and_wall_times(user_vehicle_book):
-    _, html = user_vehicle_book
+    vehicle, html = user_vehicle_book
     text = visible_text((html / "book/provenance.html").read_text(encoding="utf-8"))
     commit = subprocess.run(["git", "-C", str(REPO_ROOT), "rev-parse", "HEAD"],
                             capture_output=True, text=True).stdout.strip()
     assert commit and commit in text
     # one row per computed page: its link, its wall time in seconds, its status
     assert len(re.findall(r" \d+\.\d (?:no model status flagged|flagged: )", text)) == len(NOTEBOOKS)
-    assert "test-tractor.yaml" in text
+    assert vehicle.name in text
