@@ -20,12 +20,23 @@ size of the body's small print (tables and the notes under figures, 13.6 px).
 """
 from __future__ import annotations
 
+import contextlib
 import io
+import warnings
 
 import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.legend import Legend
 from matplotlib.text import Text
+
+@contextlib.contextmanager
+def quiet_layout():
+    """Drawing a figure while its size is being fitted: constrained layout's warning that a
+    panel collapsed on the way is not the reader's business (the final size is checked)."""
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", message="constrained_layout not applied", category=UserWarning)
+        yield
+
 
 #: Widest figure drawn, inches: about the width of the book's column at 1280 px.
 COLUMN_WIDTH_IN = 6.5
@@ -111,7 +122,8 @@ def place_legends(fig: Figure) -> int:
     number of points and labels the panel legends cover once placed (0).
     """
     renderer = fig.canvas.get_renderer()
-    fig.draw_without_rendering()
+    with quiet_layout():
+        fig.draw_without_rendering()
     remaining, homeless = 0, []
     for ax in fig.axes:
         legend = ax.get_legend()
@@ -122,7 +134,8 @@ def place_legends(fig: Figure) -> int:
             continue
         for loc in INSIDE:
             legend.set_loc(loc)
-            fig.draw_without_rendering()
+            with quiet_layout():
+                fig.draw_without_rendering()
             if _covered(legend, points, boxes, renderer) == 0:
                 break
         else:
@@ -130,7 +143,8 @@ def place_legends(fig: Figure) -> int:
     # the figure's own legends, and the panels' that found no free place, go under the panels
     if homeless or fig.legends:
         _figure_legend(fig, homeless + list(fig.legends))
-    fig.draw_without_rendering()
+    with quiet_layout():
+        fig.draw_without_rendering()
     for ax in fig.axes:
         legend = ax.get_legend()
         if legend is not None and legend.get_visible():
@@ -197,8 +211,9 @@ class ColumnFigure:
         if smallest is not None:
             metadata[SMALLEST_TEXT_KEY] = f"{smallest * DPI / 72.0:.1f}"
         buffer = io.BytesIO()
-        self.figure.savefig(buffer, format="png", dpi=DPI, bbox_inches="tight", facecolor="white",
-                            metadata=metadata)
+        with quiet_layout():
+            self.figure.savefig(buffer, format="png", dpi=DPI, bbox_inches="tight", facecolor="white",
+                                metadata=metadata)
         return buffer.getvalue()
 
     def _repr_png_(self):

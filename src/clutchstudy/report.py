@@ -943,7 +943,10 @@ def figure_data(fig: Figure) -> pd.DataFrame:
     pandas.DataFrame
         Empty if the figure plots no data (a placeholder).
     """
-    fig.draw_without_rendering()  # tick labels exist only once drawn
+    from .figures import quiet_layout
+
+    with quiet_layout():
+        fig.draw_without_rendering()  # tick labels exist only once drawn
     traces, blocks, references = {}, [], []
     for ax, prefix in _panel_names(fig).items():
         x_label, y_label = _axis_label(ax, "x"), _axis_label(ax, "y")
