@@ -483,7 +483,9 @@ def test_signals_at_any_moment(start_up, folder, signum, library, delay, code, m
     (Before Python runs the package at all, the interpreter's own start-up is the interpreter's.)
     """
     before = snapshot(folder)
-    process = subprocess.Popen([sys.executable, "-m", "clutchstudy", *SWEEP[:4], "vehicle.mass=10t:60t:300",
+    # The largest sweep a command accepts (about 10 s of work on a fast machine), so that a signal sent
+    # two seconds after numba loads still finds it running.
+    process = subprocess.Popen([sys.executable, "-m", "clutchstudy", *SWEEP[:4], "vehicle.mass=10t:60t:33333",
                                 "--csv", "out.csv"], cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     _wait_for_library(process, library, COMPUTE_BOUND)
     time.sleep(delay)

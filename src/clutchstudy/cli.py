@@ -11,8 +11,11 @@ and output paths before anything runs.  Standard output that cannot be
 written (a closed pipe, a full disk) is exit 2; SIGTERM is exit 143, its
 temporary files removed.
 
-Only the standard library is imported before :func:`main`'s ``try``, so that
-Ctrl-C while numpy and numba load is an interruption like any other.
+Only the standard library is imported before :func:`main`'s ``try``, and the
+libraries are loaded there with SIGINT and SIGTERM held back (about a second):
+numpy turns a Ctrl-C that lands inside its import into an ImportError, so a
+signal sent while they load is delivered once they have, an interruption like
+any other.
 """
 from __future__ import annotations
 
@@ -30,6 +33,8 @@ EXIT_OK, EXIT_BUILD, EXIT_INVALID, EXIT_LAUNCH, EXIT_INTERRUPTED, EXIT_TERMINATE
 #: Largest duty cycle run from the command line: drive-offs, and seconds between them
 #: (an hour apart the clutch is cold; the history keeps one sample per second).
 MAX_DRIVE_OFFS, MAX_INTERVAL_S = 1000, 3600.0
+#: The libraries whose import is shielded from signals (see the module's docstring).
+LIBRARIES = ("numpy", "scipy.optimize", "scipy.integrate", "pint", "yaml", "numba")
 #: Largest repetition count of `bench`, and worker count of `book`.
 MAX_REPEATS, MAX_JOBS = 1000, 64
 
@@ -444,6 +449,21 @@ def _expected(error):
     return None
 
 
+def _load_libraries(names=LIBRARIES, in_main_thread=True):
+    """Import ``names`` with SIGINT and SIGTERM blocked; one that arrived meanwhile is handled on return."""
+    import importlib
+
+    held = {signal.SIGINT, signal.SIGTERM}
+    if in_main_thread:
+        signal.pthread_sigmask(signal.SIG_BLOCK, held)
+    try:
+        for name in names:
+            importlib.import_module(name)
+    finally:
+        if in_main_thread:
+            signal.pthread_sigmask(signal.SIG_UNBLOCK, held)
+
+
 def _run(args) -> int:
     """Run one parsed command; its expected failures become an exit code and one line on stderr."""
     try:
@@ -463,6 +483,16 @@ def _fail(args, message, code):
     return code
 
 
+def entry_point():
+    """The ``clutchstudy`` command: :func:`main` on the process's arguments, then exit with its code."""
+    code = main()
+    # The command has finished and settled its outputs: a Ctrl-C or SIGTERM from here on would only
+    # replace its exit code with the signal's, so the process's last instructions ignore them.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)
+    sys.exit(code)
+
+
 def main(argv=None) -> int:
     """The command line: parse ``argv`` (default ``sys.argv[1:]``), run the command, return the exit code."""
     for stream in (sys.stdout, sys.stderr):
@@ -474,6 +504,7 @@ def main(argv=None) -> int:
     stdout, sys.stdout = sys.stdout, _CheckedStdout(sys.stdout)
     try:
         _check_working_folder()
+        _load_libraries(in_main_thread=in_main_thread)
         return _run(args)
     except UsageError as error:
         return _fail(args, f"invalid input: {error}", EXIT_INVALID)
