@@ -9,6 +9,8 @@ parameter is a file, and the introduction's verbatim; every other page's with
 papermill's ``--prepare-only`` (the notebook is parameterised and written,
 not executed: executing all of them is the book build's job).
 """
+import contextlib
+import io
 import os
 import shlex
 import shutil
@@ -45,13 +47,32 @@ def scratch_copy(book_folder: Path, scratch: Path) -> Path:
 
 
 def run_from(folder: Path, command: str, prepare_only: bool):
+    """Run ``command`` in ``folder``: executed as a process, or prepared by papermill's own command line
+    in this process (the same parsing and parameterising, without a second of interpreter start-up a page)."""
     words = shlex.split(command)
     assert words[0] == "papermill"
-    words[0] = str(Path(sys.executable).with_name("papermill"))
     if prepare_only:
-        words.append("--prepare-only")
+        return _prepare_in_process(folder, [*words[1:], "--prepare-only"])
+    words[0] = str(Path(sys.executable).with_name("papermill"))
     env = {**os.environ, "PATH": f"{Path(sys.executable).parent}:{os.environ.get('PATH', '')}"}
     return subprocess.run(words, cwd=folder, capture_output=True, text=True, env=env, timeout=900)
+
+
+def _prepare_in_process(folder: Path, arguments):
+    from papermill.cli import papermill as papermill_command
+
+    here, error = os.getcwd(), io.StringIO()
+    os.chdir(folder)
+    try:
+        with contextlib.redirect_stderr(error):
+            papermill_command.main(args=arguments, prog_name="papermill", standalone_mode=False)
+        code = 0
+    except Exception as failure:  # what the command would have printed on its way out
+        print(f"{type(failure).__name__}: {failure}", file=error)
+        code = 1
+    finally:
+        os.chdir(here)
+    return subprocess.CompletedProcess(["papermill", *arguments], code, "", error.getvalue())
 
 
 @pytest.mark.parametrize("which", ["reference", "other vehicle"])

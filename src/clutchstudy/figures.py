@@ -133,9 +133,9 @@ def place_legends(fig: Figure) -> int:
         if _covered(legend, points, boxes, renderer) == 0:
             continue
         for loc in INSIDE:
+            # A legend inside its panel moves no panel: its frame at the new place is computed
+            # when asked for, without drawing the figure again.
             legend.set_loc(loc)
-            with quiet_layout():
-                fig.draw_without_rendering()
             if _covered(legend, points, boxes, renderer) == 0:
                 break
         else:
