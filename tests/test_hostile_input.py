@@ -472,9 +472,12 @@ def _wait_for_library(process, name, bound):
 @pytest.mark.parametrize("signum, library, delay, code, message", [
     (signal.SIGINT, "_multiarray_umath", 0.0, 130, "interrupted"),  # while numpy loads, before any command
     (signal.SIGINT, "llvmlite", 0.0, 130, "interrupted"),  # while numba loads
-    (signal.SIGINT, "llvmlite", 2.0, 130, "interrupted"),  # while the model loads or runs
+    (signal.SIGINT, "llvmlite", 1.0, 130, "interrupted"),  # while numba loads the compiled kernels
+    (signal.SIGINT, "llvmlite", 2.0, 130, "interrupted"),  # while the kernels load or the model runs
+    (signal.SIGINT, "llvmlite", 3.0, 130, "interrupted"),
     (signal.SIGTERM, "_multiarray_umath", 0.0, 143, "terminated"),
-    (signal.SIGTERM, "llvmlite", 2.0, 143, "terminated"),
+    (signal.SIGTERM, "llvmlite", 1.0, 143, "terminated"),
+    (signal.SIGTERM, "llvmlite", 3.0, 143, "terminated"),
 ])
 def test_signals_at_any_moment(start_up, folder, signum, library, delay, code, message):
     """Ctrl-C or SIGTERM during a sweep that writes a CSV, from the moment the package loads numpy:

@@ -11,14 +11,20 @@ and output paths before anything runs.  Standard output that cannot be
 written (a closed pipe, a full disk) is exit 2; SIGTERM is exit 143, its
 temporary files removed.
 
-Only the standard library is imported before :func:`main`'s ``try``, and the
-libraries are loaded there with SIGINT and SIGTERM held back (about a second):
-numpy turns a Ctrl-C that lands inside its import into an ImportError, so a
-signal sent while they load is delivered once they have, an interruption like
-any other.
+Ctrl-C and SIGTERM are taken by a thread of their own (:class:`SignalWatch`),
+not by the interpreter's handler in the main thread: an exception raised at an
+arbitrary instruction is swallowed or garbled where the main thread is inside
+a library's import (numpy turns it into an ImportError) or numba's loading of
+a compiled kernel (which then fails for good).  Outputs are only ever replaced
+by a rename (:mod:`clutchstudy.outputs`), so until the command begins to
+write one the watch ends the process at once with the promised code and one
+line; from then on it hands the signal to the main thread as an exception,
+which removes the temporary files on its way out.  The book's build has workers of its own
+to stop, and takes the signal in its main thread.
 """
 from __future__ import annotations
 
+import _thread
 import argparse
 import json
 import math
@@ -33,13 +39,11 @@ EXIT_OK, EXIT_BUILD, EXIT_INVALID, EXIT_LAUNCH, EXIT_INTERRUPTED, EXIT_TERMINATE
 #: Largest duty cycle run from the command line: drive-offs, and seconds between them
 #: (an hour apart the clutch is cold; the history keeps one sample per second).
 MAX_DRIVE_OFFS, MAX_INTERVAL_S = 1000, 3600.0
-#: The libraries whose import is shielded from signals (see the module's docstring).
-LIBRARIES = ("numpy", "scipy.optimize", "scipy.integrate", "pint", "yaml", "numba")
 #: Largest repetition count of `bench`, and worker count of `book`.
 MAX_REPEATS, MAX_JOBS = 1000, 64
 
 
-from .outputs import OutputError, check_distinct, check_output, write_atomically
+from .outputs import OutputError, check_distinct, check_output, write_atomically, writes_begun
 
 
 class UsageError(ValueError):
@@ -449,19 +453,49 @@ def _expected(error):
     return None
 
 
-def _load_libraries(names=LIBRARIES, in_main_thread=True):
-    """Import ``names`` with SIGINT and SIGTERM blocked; one that arrived meanwhile is handled on return."""
-    import importlib
+class SignalWatch:
+    """SIGINT and SIGTERM taken by a thread while a command runs (see the module's docstring).
 
-    held = {signal.SIGINT, signal.SIGTERM}
-    if in_main_thread:
-        signal.pthread_sigmask(signal.SIG_BLOCK, held)
-    try:
-        for name in names:
-            importlib.import_module(name)
-    finally:
-        if in_main_thread:
-            signal.pthread_sigmask(signal.SIG_UNBLOCK, held)
+    Used as a context manager from the main thread.  On a signal before the
+    command has begun to write an output, it prints the command's one line
+    and ends the process with the signal's exit code; after, it raises the
+    signal's exception in the main thread, whose handlers remove temporary
+    files and report.
+    """
+
+    SIGNALS = {signal.SIGINT, signal.SIGTERM}
+    _STOP = signal.SIGUSR1  #: sent by the main thread to end the watch
+
+    def __init__(self, command: str):
+        self.command = command
+        self._thread = threading.Thread(target=self._watch, name="clutchstudy-signals", daemon=True)
+
+    def __enter__(self):
+        # Blocked here, before the thread starts, so that the thread inherits the mask and sigwait sees them.
+        signal.pthread_sigmask(signal.SIG_BLOCK, self.SIGNALS | {self._STOP})
+        self._thread.start()
+        return self
+
+    def __exit__(self, *exc):
+        if self._thread.is_alive():  # not when it has handed a signal to the main thread
+            signal.pthread_kill(self._thread.ident, self._STOP)
+        self._thread.join()
+        # A signal that came after the watch ended is pending: delivered here, to the main thread's handler.
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, self.SIGNALS | {self._STOP})
+        return False
+
+    def _watch(self):
+        received = signal.sigwait(self.SIGNALS | {self._STOP})
+        if received == self._STOP:
+            return
+        if writes_begun():
+            _thread.interrupt_main(received)  # the main thread's handler raises KeyboardInterrupt or Terminated
+            return
+        interrupted = received == signal.SIGINT
+        message = "interrupted" if interrupted else "terminated (SIGTERM)"
+        sys.stderr.write(f"clutchstudy {self.command}: {message}; outputs left as they were\n")
+        sys.stderr.flush()
+        os._exit(EXIT_INTERRUPTED if interrupted else EXIT_TERMINATED)
 
 
 def _run(args) -> int:
@@ -476,6 +510,23 @@ def _run(args) -> int:
         code, prefix = expected
         return _fail(args, f"{prefix}{error}", code)
     return EXIT_OK
+
+
+def _signal_behind(error):
+    """The KeyboardInterrupt or :class:`Terminated` in ``error``'s chain of causes, or None."""
+    seen = set()
+    while error is not None and id(error) not in seen:
+        if isinstance(error, (KeyboardInterrupt, Terminated)):
+            return error
+        seen.add(id(error))
+        error = error.__cause__ or error.__context__
+    return None
+
+
+def _interrupted(args, signalled):
+    if isinstance(signalled, Terminated):
+        return _fail(args, "terminated (SIGTERM); outputs left as they were", EXIT_TERMINATED)
+    return _fail(args, "interrupted; outputs left as they were", EXIT_INTERRUPTED)
 
 
 def _fail(args, message, code):
@@ -504,18 +555,25 @@ def main(argv=None) -> int:
     stdout, sys.stdout = sys.stdout, _CheckedStdout(sys.stdout)
     try:
         _check_working_folder()
-        _load_libraries(in_main_thread=in_main_thread)
-        return _run(args)
+        if not in_main_thread or args.command == "book":
+            return _run(args)
+        with SignalWatch(args.command):
+            return _run(args)
     except UsageError as error:
         return _fail(args, f"invalid input: {error}", EXIT_INVALID)
     except StdoutError as error:
         sys.stdout = stdout
         _silence_stdout()
         return _fail(args, f"invalid input: cannot write the standard output: {error.strerror}", EXIT_INVALID)
-    except KeyboardInterrupt:
-        return _fail(args, "interrupted; outputs left as they were", EXIT_INTERRUPTED)
-    except Terminated:
-        return _fail(args, "terminated (SIGTERM); outputs left as they were", EXIT_TERMINATED)
+    except (KeyboardInterrupt, Terminated) as signalled:
+        return _interrupted(args, signalled)
+    except Exception as error:
+        # A signal whose exception surfaced inside compiled code comes back wrapped: numba's dispatcher
+        # reports "returned a result with an exception set", a SystemError caused by it.
+        signalled = _signal_behind(error)
+        if signalled is None:
+            raise
+        return _interrupted(args, signalled)
     finally:
         sys.stdout = stdout
         if in_main_thread:

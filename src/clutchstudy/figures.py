@@ -113,11 +113,16 @@ def _covered(legend: Legend, points, boxes, renderer) -> int:
     return inside + sum(1 for box in boxes if box.overlaps(frame))
 
 
+def _fits(frame, panel) -> bool:
+    """Whether a legend's frame lies inside its panel."""
+    return frame.x0 >= panel.x0 and frame.x1 <= panel.x1 and frame.y0 >= panel.y0 and frame.y1 <= panel.y1
+
+
 def place_legends(fig: Figure) -> int:
     """Move each panel's legend to the first free place inside the panel, else under the panels; return what still covers.
 
-    A free place covers no plotted point (lines are sampled between their
-    points) and no annotation.  Legends that find none are merged into one
+    A free place lies inside the panel and covers no plotted point (lines
+    are sampled between their points) and no annotation.  Legends that find none are merged into one
     figure legend under the panels.  Returns the
     number of points and labels the panel legends cover once placed (0).
     """
@@ -132,11 +137,12 @@ def place_legends(fig: Figure) -> int:
         points, boxes = _obstacles(ax, renderer)
         if _covered(legend, points, boxes, renderer) == 0:
             continue
+        panel = ax.get_window_extent(renderer)
         for loc in INSIDE:
-            # A legend inside its panel moves no panel: its frame at the new place is computed
-            # when asked for, without drawing the figure again.
+            # A legend that fits inside its panel moves no panel, so its frame at the new place is
+            # computed when asked for, without drawing the figure again.
             legend.set_loc(loc)
-            if _covered(legend, points, boxes, renderer) == 0:
+            if _fits(legend.get_window_extent(renderer), panel) and _covered(legend, points, boxes, renderer) == 0:
                 break
         else:
             homeless.append(legend)

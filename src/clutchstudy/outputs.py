@@ -138,7 +138,9 @@ def write_together(writes):
     and removes every temporary file; only the renames, one after another,
     come after the last write.
     """
+    global _WRITES
     staged = []
+    _WRITES += 1
     try:
         for path, write in writes:
             path = Path(path)
@@ -155,6 +157,15 @@ def write_together(writes):
         for tmp, _ in staged:
             Path(tmp).unlink(missing_ok=True)
         raise
+
+
+#: How many :func:`write_together` calls this process has begun.
+_WRITES = 0
+
+
+def writes_begun() -> int:
+    """How many outputs this process has begun to write (each may have left temporary files to remove)."""
+    return _WRITES
 
 
 def _mode_for(path):
