@@ -1,7 +1,7 @@
 # clutchstudy: build the book and run the tests from a fresh clone.
 #   make book    build the Jupyter Book (offline) into _build/html, and its PDF
 #                _build/html/clutchstudy.pdf (installs Debian chromium if it is missing)
-#   make test    run the test suite and nbval on every committed notebook
+#   make test    lint (ruff), then run the test suite and nbval on every committed notebook
 #                (installs Debian chromium if it is missing)
 #   make bench   time the drive-off model (JSON on stdout)
 
@@ -28,6 +28,7 @@ test: venv
 		echo "chromium is missing: installing it for the test suite"; \
 		apt-get update && apt-get install -y --no-install-recommends chromium; \
 	fi
+	$(VENV)/bin/ruff check src tests
 	$(VENV)/bin/python -m pytest tests book/*.ipynb -p no:cacheprovider -n 2 --dist loadgroup \
 		--nbval --nbval-current-env --nbval-sanitize-with book/nbval-sanitize.cfg
 

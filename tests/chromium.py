@@ -219,5 +219,5 @@ if __name__ == "__main__":
     parser.add_argument("out", type=Path, help="a folder for the PNG files")
     parser.add_argument("pages", nargs="*", default=["book/intro.html"], help="pages, relative to HTML")
     arguments = parser.parse_args()
-    for shot in photograph(arguments.html, arguments.pages, arguments.out):
+    for shot in photograph(arguments.html.resolve(), arguments.pages, arguments.out):
         print(shot)

@@ -16,7 +16,6 @@ import pytest
 from clutchstudy.book import BOOK_SOURCES, REPO_ROOT, build_book, build_html
 from clutchstudy.bookext import REPOSITORY_ENV
 
-
 #: The folder whose ``sitecustomize`` moves the kernels' numpy results by a few ulp.
 ULP_SHIFT = Path(__file__).parent / "ulp_shift"
 
@@ -72,6 +71,21 @@ def pytest_collection_modifyitems(items):
         if book is not None or item.path.suffix == ".ipynb":
             item.add_marker(pytest.mark.book)
         item.add_marker(pytest.mark.xdist_group(book or item.path.name))
+
+
+@pytest.fixture(scope="session")
+def truck():
+    """The reference truck, from its vehicle file (the specs are frozen: one object serves every test)."""
+    from clutchstudy.paths import REFERENCE_VEHICLE
+    from clutchstudy.vehicle import load_vehicle
+
+    return load_vehicle(REPO_ROOT / REFERENCE_VEHICLE)
+
+
+@pytest.fixture(scope="session")
+def reference(truck):
+    """The reference truck, under the name the tests that compare it with another vehicle use."""
+    return truck
 
 
 @pytest.fixture(scope="session")

@@ -5,14 +5,7 @@ import numpy as np
 import pytest
 
 from clutchstudy import analysis, clutch, thermal
-from clutchstudy.book import resolve_repo_path
 from clutchstudy.model import reduce_driveline
-from clutchstudy.vehicle import load_vehicle
-
-
-@pytest.fixture(scope="module")
-def truck():
-    return load_vehicle(resolve_repo_path("data/vehicles/reference-truck.yaml"))
 
 
 @pytest.fixture(scope="module")
@@ -104,13 +97,15 @@ def test_draw_distribution():
     typical = d.loc[~d["extraordinary"], "multiplier"]
     assert abs(np.median(typical) - 1.0) < 0.01
     assert d["extraordinary"].mean() == pytest.approx(analysis.EXTRAORDINARY_SHARE, abs=0.01)
-    np.testing.assert_allclose(d.loc[d["extraordinary"], "multiplier"] / d.loc[d["extraordinary"], "typical_multiplier"],
+    extraordinary = d.loc[d["extraordinary"]]
+    np.testing.assert_allclose(extraordinary["multiplier"] / extraordinary["typical_multiplier"],
                                analysis.extraordinary_ratio())
 
 
 def test_printed_mean_radius_is_one_and_a_half_times_the_corrected():
     r_o, r_i = 0.215, 0.120
-    assert analysis.mean_radius_as_printed(r_o, r_i) == pytest.approx(1.5 * clutch.mean_radius_uniform_pressure(r_o, r_i))
+    uniform_pressure = clutch.mean_radius_uniform_pressure(r_o, r_i)
+    assert analysis.mean_radius_as_printed(r_o, r_i) == pytest.approx(1.5 * uniform_pressure)
 
 
 def test_printed_eq24_breaks_energy_conservation():

@@ -4,8 +4,15 @@ import dataclasses
 import numpy as np
 import pytest
 
-from clutchstudy.batch import (BATCH_STATUSES, LIMIT_COLUMNS, RESULT_COLUMNS, SINGLE_DRIVEOFF_NUMERICS,
-                               batch_benchmark, batch_cycles, batch_driveoffs)
+from clutchstudy.batch import (
+    BATCH_STATUSES,
+    LIMIT_COLUMNS,
+    RESULT_COLUMNS,
+    SINGLE_DRIVEOFF_NUMERICS,
+    batch_benchmark,
+    batch_cycles,
+    batch_driveoffs,
+)
 from clutchstudy.calibration import with_parameters
 from clutchstudy.cycle import run_cycle
 from clutchstudy.driveoff import LaunchError, simulate, simulate_driveoff
@@ -21,11 +28,6 @@ PEAK_AGREEMENT = 5e-3  # peaks of the batch step against the single drive-off's 
 def _load(path):
     from clutchstudy.book import resolve_repo_path
     return load_vehicle(resolve_repo_path(path))
-
-
-@pytest.fixture(scope="module")
-def truck():
-    return _load(REFERENCE)
 
 
 @pytest.fixture(scope="module")

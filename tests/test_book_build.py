@@ -11,14 +11,20 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from clutchstudy.vehicle import VehicleFileError, load_vehicle
-
 from clutchstudy import book, paperdata
-
+from clutchstudy.book import (
+    NOTEBOOKS,
+    REFERENCE_VEHICLE,
+    REPO_ROOT,
+    BookBuildError,
+    Notebook,
+    build_book,
+    execute_notebooks,
+    resolve_repo_path,
+    strip_volatile_metadata,
+)
+from clutchstudy.vehicle import VehicleFileError, load_vehicle
 from conftest import EARLIER_OUTPUT
-from clutchstudy.book import (NOTEBOOKS, REFERENCE_VEHICLE, REPO_ROOT, BookBuildError,
-                              Notebook, build_book, execute_notebooks, resolve_repo_path,
-                              strip_volatile_metadata)
 
 #: Pages every build must contain, relative to the HTML root.
 PAGES = ["book/api.html", "book/bibliography.html", "book/concordance.html", "book/provenance.html",

@@ -146,7 +146,8 @@ PROBE = """
   }
   function smallPrint() {
     var note = document.querySelector("div.figure-data p");
-    return note ? parseFloat(getComputedStyle(note).fontSize) : 0.85 * parseFloat(getComputedStyle(document.body).fontSize);
+    const body = parseFloat(getComputedStyle(document.body).fontSize);
+    return note ? parseFloat(getComputedStyle(note).fontSize) : 0.85 * body;
   }
   function report() {
     var all = function (selector) {

@@ -6,9 +6,9 @@ from pathlib import Path
 import pytest
 import yaml
 
-from clutchstudy.calibration import FREE_PARAMETERS, calibrate, get_parameter, load_report, paper_targets
+from clutchstudy.calibration import FREE_PARAMETERS, calibrate, load_report, paper_targets
 from clutchstudy.table1 import compute_table1
-from clutchstudy.vehicle import REFERENCE_LIFE_CURVE, load_vehicle
+from clutchstudy.vehicle import REFERENCE_LIFE_CURVE, load_vehicle, vehicle_value
 
 DATA = Path(__file__).resolve().parents[1] / "data"
 REFERENCE = DATA / "vehicles" / "reference-truck.yaml"
@@ -31,7 +31,7 @@ def test_calibration_reproduces_itself(recalibrated):
     committed = load_vehicle(REFERENCE)
     fresh = load_vehicle(path)
     for dotted in FREE_PARAMETERS:
-        assert get_parameter(fresh, dotted) == pytest.approx(get_parameter(committed, dotted), rel=1e-4), dotted
+        assert vehicle_value(fresh, dotted) == pytest.approx(vehicle_value(committed, dotted), rel=1e-4), dotted
     assert report["life_curve_anchors_W_per_cm2"] == pytest.approx(
         load_report(REFERENCE)["life_curve_anchors_W_per_cm2"], rel=1e-4)
 

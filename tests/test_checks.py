@@ -8,15 +8,9 @@ import pytest
 
 from clutchstudy import checks, clutch
 from clutchstudy.driveoff import simulate_driveoff
-from clutchstudy.vehicle import load_vehicle
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "vehicles"
 G = 9.80665
-
-
-@pytest.fixture(scope="module")
-def reference():
-    return load_vehicle(DATA / "reference-truck.yaml")
 
 
 @pytest.fixture(scope="module")

@@ -1,6 +1,5 @@
 """Duty cycles: heat conservation, periodic steady state, thermal heritage, life and wear."""
 import dataclasses
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -8,14 +7,6 @@ import pytest
 from clutchstudy import life, thermal
 from clutchstudy.calibration import section42_case, section42_paper
 from clutchstudy.cycle import CycleError, run_cycle
-from clutchstudy.vehicle import load_vehicle
-
-REFERENCE = Path(__file__).resolve().parents[1] / "data" / "vehicles" / "reference-truck.yaml"
-
-
-@pytest.fixture(scope="module")
-def truck():
-    return load_vehicle(REFERENCE)
 
 
 def test_heat_is_conserved_over_a_cycle(truck):

@@ -6,20 +6,21 @@ import numpy as np
 import pytest
 
 from clutchstudy import driveline, pedal
-from clutchstudy.driveoff import (MAX_ZONE, SOUND_STATUSES, LaunchError, ReleaseSearch, driver_zone, paper_iteration,
-                                  simulate, simulate_driveoff)
+from clutchstudy.driveoff import (
+    MAX_ZONE,
+    SOUND_STATUSES,
+    LaunchError,
+    ReleaseSearch,
+    driver_zone,
+    paper_iteration,
+    simulate,
+    simulate_driveoff,
+)
 from clutchstudy.integrator import COL
 from clutchstudy.linear import linear_clutch_energy, linear_model, linear_slip_time
 from clutchstudy.model import build_model, reduce_driveline, reduced_resistance
 from clutchstudy.statespace import zero_order_hold
 from clutchstudy.vehicle import load_vehicle
-
-REFERENCE = Path(__file__).resolve().parents[1] / "data" / "vehicles" / "reference-truck.yaml"
-
-
-@pytest.fixture(scope="module")
-def truck():
-    return load_vehicle(REFERENCE)
 
 
 @pytest.fixture(scope="module")

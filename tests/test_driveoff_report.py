@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from clutchstudy import driveoff_report as dr
-from clutchstudy.book import REPO_ROOT, REFERENCE_VEHICLE
+from clutchstudy.book import REFERENCE_VEHICLE, REPO_ROOT
 from clutchstudy.driveoff import simulate_driveoff
 from clutchstudy.model import build_model
 from clutchstudy.paperdata import load_table1

@@ -21,7 +21,6 @@ from clutchstudy import plots, report, schematics
 from clutchstudy.book import NOTEBOOKS, REPO_ROOT
 from clutchstudy.driveoff import simulate_driveoff
 from clutchstudy.driveoff_report import paper_driveoff
-from clutchstudy.vehicle import load_vehicle
 
 #: A download under a figure, as the page carries it (a data: URI).
 DOWNLOAD = re.compile(r'<a download="(?P<file>[^"]+)" href="data:(?P<mime>[^;]+);base64,(?P<payload>[^"]+)"')
@@ -33,11 +32,6 @@ NOTE = re.compile(r'(?s)\s*<div class="figure-data docutils container">\s*<p>(?P
 SCHEMATIC = re.compile(r"Counterpart of the paper[’']s Fig\. (\d+)")
 
 COMPUTED = [nb.output.replace(".ipynb", ".html") for nb in NOTEBOOKS]
-
-
-@pytest.fixture(scope="module")
-def reference():
-    return load_vehicle(REPO_ROOT / "data/vehicles/reference-truck.yaml")
 
 
 def csv_table(fig):

@@ -257,6 +257,7 @@ def test_a_vary_value_that_would_hang(forks, folder):
 
 def test_a_grade_in_degrees_is_its_tangent():
     import math
+
     from clutchstudy.vehicle import validate_value
     assert validate_value("road.grade", "12 deg") == pytest.approx(math.tan(math.radians(12)), rel=1e-12)
     assert validate_value("road.grade", "12 %") == pytest.approx(0.12)

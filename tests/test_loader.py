@@ -172,7 +172,8 @@ def test_first_guess_of_the_slip_time_is_in_range(tmp_path, guess):
     (MASS_LINE, "  mass: 1e-300 t", "vehicle.mass: got '1e-300 t', must be between 0.5 and 150 t"),
     ("  ambient_temperature: 25 degC", "  ambient_temperature: 500 degC",
      "road.ambient_temperature: got '500 degC', must be between -60 and 60 degC"),
-    ("  final_drive_ratio: 3.25", "  final_drive_ratio: 300", "driveline.final_drive_ratio: got 300, must be between 1 and 10"),
+    ("  final_drive_ratio: 3.25", "  final_drive_ratio: 300",
+     "driveline.final_drive_ratio: got 300, must be between 1 and 10"),
 ])
 def test_implausible_values_name_the_range(tmp_path, old, new, message):
     (problem,) = refused(variant(tmp_path, old, new))

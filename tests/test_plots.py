@@ -4,8 +4,8 @@ No model run is needed: the drive-off and cycle tables are synthetic, with the
 columns of DriveOffResult.to_dataframe() and CycleResult.history.  Every figure
 is also written to /tmp/clutchstudy-plots/ for a person to look at.
 """
-from pathlib import Path
 import re
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -13,8 +13,7 @@ import pytest
 from matplotlib.figure import Figure
 
 from clutchstudy import plots, schematics
-from clutchstudy.parameters import (Body, Clutch, Driveline, Driver, Engine, Life, Road, Shaft, Thermal,
-                                    VehicleSpec)
+from clutchstudy.parameters import Body, Clutch, Driveline, Driver, Engine, Life, Road, Shaft, Thermal, VehicleSpec
 
 OUT = Path("/tmp/clutchstudy-plots")
 UNIT = re.compile(r"\[[^\]]+\]")

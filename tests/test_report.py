@@ -253,7 +253,8 @@ def test_modulation_zone_capacity(vehicle):
     # a hot plate lowers the capacity by the fade law
     hot = report.modulation_zone(vehicle, 1, tau, plate_temperature=c.fade_temperature + 100.0)
     ratio = hot["capacity_Nm"].iloc[-1] / zones[1]["capacity_Nm"].iloc[-1]
-    assert ratio == pytest.approx(max(1.0 - 100.0 * c.fade_rate, c.minimum_friction_coefficient / c.friction_coefficient))
+    floor = c.minimum_friction_coefficient / c.friction_coefficient
+    assert ratio == pytest.approx(max(1.0 - 100.0 * c.fade_rate, floor))
 
 
 def test_figures(vehicle):

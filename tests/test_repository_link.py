@@ -9,7 +9,6 @@ import pytest
 
 from clutchstudy import bookext
 from clutchstudy.bookext import REPOSITORY_ENV, repository_url
-
 from conftest import REPOSITORY_VARIABLES, USER_REPOSITORY
 from test_vehicle_book import visible_text
 

@@ -19,7 +19,6 @@ import pytest
 
 from clutchstudy import life, report
 from clutchstudy.vehicle import REFERENCE_LIFE_CURVE
-
 from conftest import ULP_SHIFT, dispatched_cpu_features
 
 #: Powers across the reference life curve's range, W/m^2.

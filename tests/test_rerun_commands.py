@@ -18,7 +18,6 @@ import subprocess
 import sys
 from pathlib import Path
 
-import pytest
 from bs4 import BeautifulSoup
 
 from clutchstudy.book import REPO_ROOT
@@ -75,13 +74,10 @@ def _prepare_in_process(folder: Path, arguments):
     return subprocess.CompletedProcess(["papermill", *arguments], code, "", error.getvalue())
 
 
-@pytest.mark.parametrize("which", ["reference", "other vehicle"])
-def test_every_rerun_command_runs_from_a_scratch_folder(request, tmp_path, which):
-    if which == "reference":
-        html, book_folder = request.getfixturevalue("book_html"), REPO_ROOT
-    else:
-        html = request.getfixturevalue("user_vehicle_book")[1]
-        book_folder = html.parent.parent
+def test_every_rerun_command_runs_from_a_scratch_folder(request, tmp_path, built_book):
+    html = built_book
+    # the reference book's commands run from the repository, another vehicle's from its --out folder
+    book_folder = REPO_ROOT if request.node.callspec.params["built_book"] == "reference" else html.parent.parent
     commands = rerun_commands(html)
     assert len(commands) >= 15, "every computed page prints its rerun command"
     scratch = scratch_copy(book_folder, tmp_path / "scratch")

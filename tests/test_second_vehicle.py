@@ -19,11 +19,6 @@ def medium():
 
 
 @pytest.fixture(scope="module")
-def reference():
-    return load_vehicle(DATA / "reference-truck.yaml")
-
-
-@pytest.fixture(scope="module")
 def launches(medium):
     return {p: simulate_driveoff(medium, p) for p in (1, 2, 3)}
 

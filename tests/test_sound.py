@@ -6,7 +6,6 @@ max(tau_min, tau*), these returned a 0.1 s "lock" while the truck barely
 moved, no answer at all, or a spurious "cannot launch".
 """
 import dataclasses
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -14,14 +13,6 @@ import pytest
 from clutchstudy.cycle import run_cycle
 from clutchstudy.driveoff import SOUND_STATUSES, simulate_driveoff
 from clutchstudy.limits import adhesion_force, shaft_shear_stress, tractive_force, vehicle_jerk
-from clutchstudy.vehicle import load_vehicle
-
-DATA = Path(__file__).resolve().parents[1] / "data" / "vehicles"
-
-
-@pytest.fixture(scope="module")
-def truck():
-    return load_vehicle(DATA / "reference-truck.yaml")
 
 
 def variant(vehicle, mass_factor=1.0, grade=None):

@@ -5,13 +5,6 @@ from scipy.linalg import expm
 
 from clutchstudy import driveline, model, thermal
 from clutchstudy.statespace import matrix_exponential, repeated_step, shared_systems, zero_order_hold
-from clutchstudy.vehicle import load_vehicle
-
-
-@pytest.fixture(scope="module")
-def truck():
-    from clutchstudy.book import resolve_repo_path
-    return load_vehicle(resolve_repo_path("data/vehicles/reference-truck.yaml"))
 
 
 def _driveline(truck, held=False):

@@ -6,8 +6,15 @@ import pytest
 from clutchstudy.batch import batch_driveoffs
 from clutchstudy.calibration import with_parameters
 from clutchstudy.cli import EXIT_INVALID, EXIT_LAUNCH, EXIT_OK, main
-from clutchstudy.sweep import (OUTPUT_COLUMNS, SweepError, column_name, grid_problems, parse_axis, parse_profiles,
-                               run_sweep)
+from clutchstudy.sweep import (
+    OUTPUT_COLUMNS,
+    SweepError,
+    column_name,
+    grid_problems,
+    parse_axis,
+    parse_profiles,
+    run_sweep,
+)
 from clutchstudy.vehicle import load_vehicle
 
 
@@ -61,11 +68,6 @@ def test_bad_profiles():
 def test_cross_checks_run_at_every_point(truck):
     with pytest.raises(SweepError, match="clutch.inner_radius must be less than clutch.outer_radius"):
         run_sweep(truck, [parse_axis("clutch.outer_radius=150mm:100mm:2")], [1])
-
-
-@pytest.fixture(scope="module")
-def truck():
-    return load_vehicle(REFERENCE)
 
 
 def test_csv_one_row_per_member_in_si(tmp_path, capsys, truck):

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from clutchstudy import clutch, thermal
-from clutchstudy.book import REPO_ROOT, REFERENCE_VEHICLE
+from clutchstudy.book import REFERENCE_VEHICLE, REPO_ROOT
 from clutchstudy.calibration import section42_case
 from clutchstudy.cycle import run_cycle
 from clutchstudy.life import LifeCurve, load_life_curve

@@ -13,7 +13,15 @@ from clutchstudy import checks, vehicle
 from clutchstudy.parameters import VehicleSpec
 from clutchstudy.template import vehicle_template
 from clutchstudy.units import QuantityError, parse_quantity
-from clutchstudy.vehicle import SCHEMA, Field, VehicleFileError, attribute_path, load_vehicle
+from clutchstudy.vehicle import (
+    SCHEMA,
+    Field,
+    VehicleFileError,
+    attribute_path,
+    load_vehicle,
+    vehicle_value,
+    with_values,
+)
 
 REFERENCE = Path(__file__).resolve().parents[1] / "data" / "vehicles" / "reference-truck.yaml"
 RPM = 2 * math.pi / 60
@@ -186,6 +194,19 @@ def test_every_value_maps_onto_its_dataclass_attribute(tmp_path, life_curve):
         if isinstance(entry, Field) and entry.kind in ("quantity", "number"):
             value = reduce(getattr, attribute_path(key).split("."), spec)
             assert value == pytest.approx(parse_quantity(entry.example, entry.unit, key)), key
+            assert vehicle_value(spec, key) == value, key
+
+
+def test_with_values_replaces_only_the_keys_given(truck):
+    keys = [key for key, entry in SCHEMA.items()
+            if isinstance(entry, Field) and entry.kind in ("quantity", "number")
+            and isinstance(vehicle_value(truck, key), float)]
+    for key in keys:
+        changed = with_values(truck, {key: 1.25 * vehicle_value(truck, key) + 1.0})
+        assert vehicle_value(changed, key) == 1.25 * vehicle_value(truck, key) + 1.0, key
+        assert [k for k in keys if vehicle_value(changed, k) != vehicle_value(truck, k)] == [key]
+    both = with_values(truck, {"vehicle.mass": 30e3, "road.grade": 0.05})
+    assert (both.body.mass, both.road.grade, both.engine) == (30e3, 0.05, truck.engine)
 
 
 # --------------------------------------------------------------------------- bad files

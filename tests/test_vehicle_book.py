@@ -14,7 +14,6 @@ from clutchstudy.book import NOTEBOOKS, REPO_ROOT
 from clutchstudy.driveoff import simulate_driveoff
 from clutchstudy.report import with_article
 from clutchstudy.vehicle import load_vehicle
-
 from conftest import USER_VEHICLE
 
 REFERENCE = REPO_ROOT / "data" / "vehicles" / "reference-truck.yaml"

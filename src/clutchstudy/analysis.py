@@ -17,11 +17,12 @@ import pandas as pd
 
 from . import clutch, thermal
 from .batch import SINGLE_DRIVEOFF_NUMERICS, batch_cycles, batch_driveoffs
-from .calibration import get_parameter, section42_paper, section42_start, with_parameters
+from .calibration import section42_paper, section42_start, with_parameters
 from .linear import linear_model, linear_slip_time
 from .model import build_model, reduce_driveline
 from .paperdata import load_section4
 from .parameters import VehicleSpec
+from .vehicle import vehicle_value
 
 
 def _driveoffs(*args, **kwargs):
@@ -38,7 +39,7 @@ def _cycles(*args, **kwargs):
 
 def _scaled_parameter(path):
     def scale(vehicle, factor):
-        return with_parameters(vehicle, {path: get_parameter(vehicle, path) * factor})
+        return with_parameters(vehicle, {path: vehicle_value(vehicle, path) * factor})
     return scale
 
 

@@ -1,7 +1,7 @@
 """Many drive-offs in one call: vehicles x profiles x parameter values (issue 7).
 
 Each batch member is one vehicle (e.g. a copy with one parameter changed by
-:func:`clutchstudy.calibration.with_parameters`) launched with one pedal
+:func:`clutchstudy.vehicle.with_values`) launched with one pedal
 profile.  The members' models are built together
 (:func:`clutchstudy.model.build_model_stack`) into one
 :class:`~clutchstudy.integrator.KernelInputs` bundle, and a numba ``prange``
@@ -32,8 +32,7 @@ import pandas as pd
 from numba import njit, prange
 
 from . import NUMBA_CACHE, clutch, life, limits, pedal, thermal
-from .driveoff import (FIXED_POINT_TOLERANCE, SOUND_STATUSES, STATUSES, ReleaseSearch, _launch_error,
-                       simulate_driveoff)
+from .driveoff import FIXED_POINT_TOLERANCE, SOUND_STATUSES, STATUSES, ReleaseSearch, _launch_error, simulate_driveoff
 from .integrator import COLUMNS, OUT, STALLED, SUMMARY, SYNCHRONISED, TIMED_OUT, integrate_driveoff
 from .model import DEFAULT_STEP, ModelStack, build_model_stack, kernel_inputs, step_inputs
 from .parameters import VehicleSpec
@@ -723,13 +722,12 @@ def batch_benchmark(n: int = 1000, repeats: int = 10, vehicle=None, threads=None
         time or energy from :func:`~clutchstudy.driveoff.simulate_driveoff`
         over ``sample`` members spread through the sweep.
     """
-    from .book import REFERENCE_VEHICLE, resolve_repo_path
-    from .calibration import with_parameters
-    from .vehicle import load_vehicle
+    from .paths import REFERENCE_VEHICLE, resolve_repo_path
+    from .vehicle import load_vehicle, with_values
 
     base = vehicle if vehicle is not None else load_vehicle(resolve_repo_path(REFERENCE_VEHICLE))
     profiles = [1 + i % 3 for i in range(n)]
-    members = [with_parameters(base, {"vehicle.mass": base.body.mass * s})
+    members = [with_values(base, {"vehicle.mass": base.body.mass * s})
                for s in 1.0 + 0.05 * np.linspace(-1.0, 1.0, n)]
 
     def rates(options):

@@ -33,7 +33,6 @@ from __future__ import annotations
 
 import os
 import time
-from pathlib import Path
 
 import numpy as np
 
@@ -42,9 +41,11 @@ from .batch import batch_benchmark
 from .cycle import run_cycle
 from .driveoff import simulate_driveoff
 from .model import build_model
+from .paths import REFERENCE_VEHICLE as REFERENCE_VEHICLE_FILE
+from .paths import REPO_ROOT
 from .vehicle import load_vehicle
 
-REFERENCE_VEHICLE = Path(__file__).resolve().parents[2] / "data" / "vehicles" / "reference-truck.yaml"
+REFERENCE_VEHICLE = REPO_ROOT / REFERENCE_VEHICLE_FILE
 
 
 def timings(function, repeats) -> np.ndarray:

@@ -40,11 +40,7 @@ from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 from typing import NamedTuple
 
-#: Repository root: the folder holding ``_config.yml`` and ``_toc.yml``.
-REPO_ROOT = Path(__file__).resolve().parents[2]
-
-#: The reference vehicle, relative to the repository root.
-REFERENCE_VEHICLE = "data/vehicles/reference-truck.yaml"
+from .paths import REFERENCE_VEHICLE, REPO_ROOT, resolve_repo_path  # noqa: F401 (the pages import them from here)
 
 #: Book sources copied when staging a build for another vehicle.
 BOOK_SOURCES = ("_config.yml", "_toc.yml", "book")
@@ -106,42 +102,6 @@ class BookOutputError(ValueError):
 
 class BookInputError(ValueError):
     """A vehicle whose book cannot be built (exit 2): the message names the file, the page and why."""
-
-
-def resolve_repo_path(path: str | os.PathLike) -> Path:
-    """Resolve a path given relative to the repository root.
-
-    Notebooks run with their own folder as working directory (under papermill,
-    nbval and Jupyter alike), so a repository-relative path such as
-    ``data/vehicles/reference-truck.yaml`` is looked up in the working
-    directory and then in each of its parents, and last in the repository
-    this package is installed from (a book staged elsewhere for another
-    vehicle still finds the example vehicles there).
-
-    Parameters
-    ----------
-    path : str or os.PathLike
-        Absolute path, or path relative to the repository root.
-
-    Returns
-    -------
-    pathlib.Path
-        The absolute path of an existing file or folder.
-
-    Raises
-    ------
-    FileNotFoundError
-        If neither a folder from the working directory upwards nor the
-        repository contains ``path``.
-    """
-    path = Path(path)
-    if path.is_absolute():
-        return path
-    cwd = Path.cwd().resolve()
-    for folder in (cwd, *cwd.parents, REPO_ROOT):
-        if (folder / path).exists():
-            return folder / path
-    raise FileNotFoundError(f"{path} not found in {cwd}, any folder above it, or {REPO_ROOT}")
 
 
 def strip_volatile_metadata(nb) -> None:

@@ -41,7 +41,15 @@ from .linear import linear_model
 from .model import build_model
 from .outputs import write_together
 from .paperdata import load_section4, load_table1
-from .vehicle import REFERENCE_LIFE_CURVE, VehicleFileError, load_vehicle, load_vehicle_text, parse_yaml
+from .vehicle import (
+    REFERENCE_LIFE_CURVE,
+    VehicleFileError,
+    load_vehicle,
+    load_vehicle_text,
+    parse_yaml,
+    vehicle_value,
+    with_values,
+)
 
 CELSIUS = 273.15
 
@@ -73,29 +81,16 @@ BOUNDS = {
 }
 
 
-def _attribute(path):
-    section, name = path.split(".")
-    return ("body" if section == "vehicle" else section), name
-
-
-def get_parameter(vehicle, path):
-    section, name = _attribute(path)
-    return getattr(getattr(vehicle, section), name)
-
-
 def with_parameters(vehicle, values: dict):
-    """A copy of ``vehicle`` with the dotted-path parameters replaced (SI).
+    """A copy of ``vehicle`` with the values at dotted keys replaced (SI), the plate conductance as a fit has it.
 
-    The plate conductance is fitted as one value for slipping and cooling.
+    The plate conductance is fitted as one value for slipping and cooling,
+    so ``thermal.plate_conductance`` sets both.
     """
-    sections = {}
-    for path, value in values.items():
-        section, name = _attribute(path)
-        sections.setdefault(section, {})[name] = float(value)
-        if path == "thermal.plate_conductance":
-            sections[section]["plate_conductance_cooling"] = float(value)
-    return dataclasses.replace(vehicle, **{s: dataclasses.replace(getattr(vehicle, s), **kw)
-                                           for s, kw in sections.items()})
+    values = dict(values)
+    if "thermal.plate_conductance" in values:
+        values["thermal.plate_conductance_cooling"] = values["thermal.plate_conductance"]
+    return with_values(vehicle, values)
 
 
 _TO_SECONDS = {"s": 1.0, "h": 3600.0}
@@ -226,7 +221,7 @@ def sensitivities(vehicle, step=0.01) -> dict:
     """
     targets = [k for k in paper_targets() if not k.startswith("life")]
     paths = list(FREE_PARAMETERS)
-    base = {p: get_parameter(vehicle, p) for p in paths}
+    base = {p: vehicle_value(vehicle, p) for p in paths}
     jac = np.zeros((len(targets), len(paths)))
     for j, path in enumerate(paths):
         up = model_values(with_parameters(vehicle, {path: base[path] * (1 + step)}), assess_life=False)
@@ -279,17 +274,17 @@ def calibrate(vehicle_file, curve_file=None) -> dict:
     curve_file = Path(curve_file) if curve_file is not None else curve_path(vehicle_file)
     vehicle = load_vehicle(vehicle_file)
     original = vehicle_file.read_text(encoding="utf-8")
-    _rewrite(original, vehicle_file, {p: get_parameter(vehicle, p) for p in FREE_PARAMETERS}, curve_file)  # layout
+    _rewrite(original, vehicle_file, {p: vehicle_value(vehicle, p) for p in FREE_PARAMETERS}, curve_file)  # layout
     targets = paper_targets()
     fitted = _fit_linear(vehicle, targets)
     vehicle = with_parameters(vehicle, fitted)
     p1_paths = ["driver.modulation_end_travel", "engine.governor_droop"]
     fitted.update(_fit_block(vehicle, p1_paths, _profile1_residuals(targets),
-                             [get_parameter(vehicle, p) for p in p1_paths]))
+                             [vehicle_value(vehicle, p) for p in p1_paths]))
     vehicle = with_parameters(vehicle, fitted)
     th_paths = ["thermal.plate_mass", "thermal.plate_conductance"]
     fitted.update(_fit_block(vehicle, th_paths, _thermal_residuals(targets),
-                             [get_parameter(vehicle, p) for p in th_paths]))
+                             [vehicle_value(vehicle, p) for p in th_paths]))
     with_values, new_text = _rewrite(original, vehicle_file, fitted, curve_file)
     vehicle = load_vehicle_text(with_values, vehicle_file)  # what is written (rounded) is what is reported
     # Life curve: the two §4.2 lives at this model's mean specific friction powers.
@@ -308,7 +303,7 @@ def calibrate(vehicle_file, curve_file=None) -> dict:
         "date": _dt.date.today().isoformat(),
         "method": "block-wise: linear model (closed form + brentq), profile 1 and thermal blocks "
                   "(scipy.optimize.least_squares, relative residuals), life curve anchors (exact)",
-        "parameters": {p: {"value": _format(get_parameter(vehicle, p), p), "unit": FREE_PARAMETERS[p][0]}
+        "parameters": {p: {"value": _format(vehicle_value(vehicle, p), p), "unit": FREE_PARAMETERS[p][0]}
                        for p in FREE_PARAMETERS},
         "life_curve_anchors_W_per_cm2": [float(p) / 1e4 for p in powers],
         "targets": {name: {"paper": targets[name], "model": float(values[name]),
@@ -317,7 +312,8 @@ def calibrate(vehicle_file, curve_file=None) -> dict:
         "sensitivity": sensitivity,
     }
     _check_residuals(report["targets"])
-    report_text = "# Written by `clutchstudy calibrate`; do not edit by hand.\n" + yaml.safe_dump(report, sort_keys=False)
+    report_text = ("# Written by `clutchstudy calibrate`; do not edit by hand.\n"
+                   + yaml.safe_dump(report, sort_keys=False))
     write_together([(curve_file, lambda tmp: Path(tmp).write_text(curve_text, encoding="utf-8")),
                     (report_path(vehicle_file), lambda tmp: Path(tmp).write_text(report_text, encoding="utf-8")),
                     (vehicle_file, lambda tmp: Path(tmp).write_text(new_text, encoding="utf-8"))])

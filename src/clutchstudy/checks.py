@@ -22,6 +22,7 @@ import numpy as np
 from . import clutch, engine, life
 from .model import build_model, reduced_resistance
 from .parameters import VehicleSpec
+from .paths import REFERENCE_VEHICLE, REPO_ROOT
 from .units import printable
 
 #: Range of the clutch capacity at the end of the modulation zone, as a multiple
@@ -46,7 +47,7 @@ LEGAL_DRIVEN_AXLE_LOAD = {1: 11.5e3, 2: 19e3}
 _CELSIUS = 273.15
 
 #: The reference truck's file, whose name and calibration a copy should not keep.
-REFERENCE_FILE = Path(__file__).resolve().parents[2] / "data" / "vehicles" / "reference-truck.yaml"
+REFERENCE_FILE = REPO_ROOT / REFERENCE_VEHICLE
 
 
 def temperature_at_friction(friction, nominal, fade_temperature, fade_rate):

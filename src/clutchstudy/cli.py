@@ -34,6 +34,8 @@ import sys
 import threading
 from pathlib import Path
 
+from .outputs import OutputError, check_distinct, check_output, write_atomically, writes_begun
+
 EXIT_OK, EXIT_BUILD, EXIT_INVALID, EXIT_LAUNCH, EXIT_INTERRUPTED, EXIT_TERMINATED = 0, 1, 2, 3, 130, 143
 
 #: Largest duty cycle run from the command line: drive-offs, and seconds between them
@@ -42,8 +44,6 @@ MAX_DRIVE_OFFS, MAX_INTERVAL_S = 1000, 3600.0
 #: Largest repetition count of `bench`, and worker count of `book`.
 MAX_REPEATS, MAX_JOBS = 1000, 64
 
-
-from .outputs import OutputError, check_distinct, check_output, write_atomically, writes_begun
 
 
 class UsageError(ValueError):
@@ -327,13 +327,15 @@ def build_parser() -> argparse.ArgumentParser:
     vehicle_arg(p)
     fmt = p.add_mutually_exclusive_group()
     fmt.add_argument("--json", action="store_true", help="JSON")
-    fmt.add_argument("--csv", action="store_true", help="CSV (long form: row, quantity, paper, model, deviation, status)")
+    fmt.add_argument("--csv", action="store_true",
+                     help="CSV (long form: row, quantity, paper, model, deviation, status)")
     fmt.add_argument("--markdown", action="store_true", help="Markdown (the default)")
     p.set_defaults(func=cmd_table1)
 
     p = sub.add_parser("calibrate", help="fit the vehicle's free parameters to the paper's targets (rewrites FILE)")
     vehicle_arg(p)
-    p.add_argument("--out", metavar="CURVE", help="file for the fitted life curve (default: <FILE stem>.life-curve.yaml "
+    p.add_argument("--out", metavar="CURVE",
+                   help="file for the fitted life curve (default: <FILE stem>.life-curve.yaml "
                    "beside FILE); FILE's life.curve_file is pointed at it")
     p.set_defaults(func=cmd_calibrate)
 
@@ -368,7 +370,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("bench", help="time the model against a solve_ivp baseline (prints figures)")
     p.add_argument("--json", action="store_true", help="print the figures as JSON")
-    p.add_argument("--repeats", type=int, default=21, help="timed repetitions of a drive-off (default 21); the other timings repeat fewer times. "
+    p.add_argument("--repeats", type=int, default=21,
+                   help="timed repetitions of a drive-off (default 21); the other timings repeat fewer times. "
                    "Each timing is reported as its best and its median")
     p.set_defaults(func=cmd_bench)
     return parser

@@ -150,7 +150,8 @@ def run_cycle(vehicle: VehicleSpec, profile: int, drive_offs: int, interval: flo
         pieces.append(np.column_stack([kept[:, 0] + start, kept[:, 1:], np.full(len(kept), index + 1)]))
         after = np.arange(COOLING_SAMPLE, interval - duration, COOLING_SAMPLE)
         after = np.append(after, interval - duration)
-        cooled = thermal.cooling(result.end_temperatures, after, model.thermal_a_cooling, model.thermal_b_cooling, t_amb)
+        cooled = thermal.cooling(result.end_temperatures, after, model.thermal_a_cooling, model.thermal_b_cooling,
+                                 t_amb)
         pieces.append(np.column_stack([start + duration + after, cooled.T, np.full(len(after), index + 1)]))
         temps = cooled[:, -1]
         energies.append(result.energy)

@@ -29,6 +29,7 @@ from matplotlib.figure import Figure
 from matplotlib.legend import Legend
 from matplotlib.text import Text
 
+
 @contextlib.contextmanager
 def quiet_layout():
     """Drawing a figure while its size is being fitted: constrained layout's warning that a
@@ -119,7 +120,7 @@ def _fits(frame, panel) -> bool:
 
 
 def place_legends(fig: Figure) -> int:
-    """Move each panel's legend to the first free place inside the panel, else under the panels; return what still covers.
+    """Move each panel's legend to the first free place inside it, else under the panels; return what still covers.
 
     A free place lies inside the panel and covers no plotted point (lines
     are sampled between their points) and no annotation.  Legends that find none are merged into one

@@ -315,7 +315,8 @@ def integrate_driveoff(p, i, profile, zone_duration, temps0, history, summary, e
             slip_old = w_e - x[0]
             t_clutch = capacity if slip_old >= 0.0 else -capacity
             a1 = (t_engine - t_clutch) / engine_inertia
-            a2 = (engine_torque(w_e + dt * a1, set_speed, gain, wot_speed, wot_torque, wot_points) - t_clutch) / engine_inertia
+            a2 = ((engine_torque(w_e + dt * a1, set_speed, gain, wot_speed, wot_torque, wot_points) - t_clutch)
+                  / engine_inertia)
             w_e_new = w_e + 0.5 * dt * (a1 + a2)
             _advance(phi[mode], gamma[mode], x, t_clutch, t_res, x_new)
             slip_new = w_e_new - x_new[0]
@@ -326,7 +327,8 @@ def integrate_driveoff(p, i, profile, zone_duration, temps0, history, summary, e
                 frac = slip_old / (slip_old - slip_new)
                 power = 0.5 * abs(t_clutch) * (abs(slip_old) * frac + abs(slip_new) * (1.0 - frac))
                 torque_prop = k_p * x_new[1] + c_p * (x_new[0] - x_new[2])
-                needed = (input_inertia * engine_torque(w_e_new, set_speed, gain, wot_speed, wot_torque, wot_points) + engine_inertia * torque_prop) / inertia_sum
+                needed = (input_inertia * engine_torque(w_e_new, set_speed, gain, wot_speed, wot_torque, wot_points)
+                          + engine_inertia * torque_prop) / inertia_sum
                 if abs(needed) <= capacity:
                     locked = True
                     locked_steps = 0

@@ -7,14 +7,15 @@ paper prints (s, J/cm^2, degC, mm^3, %, h); convert at the point of comparison.
 """
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Any
 
 import pandas as pd
 import yaml
 
+from .paths import PAPER_DATA_DIR
+
 #: Folder holding the paper's data files (``<repo>/data/paper``).
-PAPER_DATA_DIR = Path(__file__).resolve().parents[2] / "data" / "paper"
+
 
 #: Columns of Table 1, in the paper's order.
 TABLE1_COLUMNS = (

@@ -125,7 +125,8 @@ class Thermal:
     plate_conductance_cooling: float  #: R_p between drive-offs, W/K
     flywheel_conductance_cooling: float  #: R_fw between drive-offs, W/K
     housing_conductance_cooling: float  #: R_h between drive-offs, W/K
-    plate_heat_fraction: float  #: share of the friction power that enters the pressure plate (the rest goes to the flywheel)
+    #: share of the friction power that enters the pressure plate (the rest goes to the flywheel)
+    plate_heat_fraction: float
     initial_plate_temperature: float  #: K (Eq. 34 gives 101 degC)
     initial_flywheel_temperature: float  #: K (Eq. 34 gives 90 degC)
     initial_housing_temperature: float  #: K (Eq. 34 gives 80 degC)

@@ -28,7 +28,6 @@ from .parameters import VehicleSpec
 from .statespace import zero_order_hold
 from .units import printable
 
-
 RAD_S_TO_RPM = 30.0 / np.pi
 CELSIUS = 273.15
 PROFILE_COLOURS = {1: "#1f77b4", 2: "#ff7f0e", 3: "#2ca02c"}
@@ -266,7 +265,8 @@ def road_loads(vehicle: VehicleSpec, speeds) -> pd.DataFrame:
 def synchronous_speed(vehicle: VehicleSpec) -> float:
     """Vehicle speed at which the input shaft turns at the launch engine speed, m/s."""
     d = vehicle.driveline
-    return vehicle.driver.launch_speed / (d.gear_ratio * d.final_drive_ratio) * build_model(vehicle).reduced.dynamic_radius
+    total_ratio = d.gear_ratio * d.final_drive_ratio
+    return vehicle.driver.launch_speed / total_ratio * build_model(vehicle).reduced.dynamic_radius
 
 
 def errata_table() -> pd.DataFrame:
@@ -670,7 +670,8 @@ def driveoff_statuses(result, subject: str) -> list[ModelStatus]:
 
     statuses = []
     if not result.sound:
-        statuses.append(ModelStatus("unsound", subject, f"{result.status.replace('_', ' ')}: {STATUSES[result.status]}"))
+        statuses.append(ModelStatus("unsound", subject,
+                                    f"{result.status.replace('_', ' ')}: {STATUSES[result.status]}"))
     for name in result.limits_exceeded:
         statuses.append(ModelStatus("limits", subject, result.limits[name].message()))
     return statuses
@@ -696,7 +697,8 @@ def cycle_statuses(cycle, subject: str) -> list[ModelStatus]:
     if cycle.life_extrapolated:
         statuses.append(ModelStatus("extrapolated", subject, "its life is extrapolated beyond the life curve"))
     if cycle.failure:
-        statuses.append(ModelStatus("failed", subject, f"stopped after {len(cycle.drive_offs)} drive-offs: {cycle.failure}"))
+        statuses.append(ModelStatus("failed", subject,
+                                    f"stopped after {len(cycle.drive_offs)} drive-offs: {cycle.failure}"))
     return statuses
 
 
@@ -794,7 +796,7 @@ def vehicle_banner(vehicle_file, template: str, parameters: dict | None = None) 
     ----------
     vehicle_file : str
         The page's ``vehicle_file`` parameter (absolute, or relative to the
-        repository root as :func:`clutchstudy.book.resolve_repo_path` reads it).
+        repository root as :func:`clutchstudy.paths.resolve_repo_path` reads it).
     template : str
         The page's template notebook (``book/templates/NAME.ipynb``).
     parameters : dict, optional
@@ -805,7 +807,7 @@ def vehicle_banner(vehicle_file, template: str, parameters: dict | None = None) 
     str
         A MyST admonition (class ``vehicle-banner``).
     """
-    from .book import resolve_repo_path
+    from .paths import resolve_repo_path
     from .vehicle import load_vehicle
 
     path = resolve_repo_path(vehicle_file)

@@ -66,7 +66,8 @@ def grade_angle(grade):
 
 def rolling_force(speed, mass, grade, surface_coefficient=1.0):
     """Rolling resistance f_r m g cos α, N (Eq. 17 with the normal load on a grade, NOTES erratum 9)."""
-    return rolling_resistance_coefficient(speed, surface_coefficient) * mass * STANDARD_GRAVITY * np.cos(grade_angle(grade))
+    normal_force = mass * STANDARD_GRAVITY * np.cos(grade_angle(grade))
+    return rolling_resistance_coefficient(speed, surface_coefficient) * normal_force
 
 
 def grade_force(mass, grade):

@@ -7,7 +7,6 @@ every profile asked for, on the batch path (:func:`clutchstudy.batch.batch_drive
 """
 from __future__ import annotations
 
-import dataclasses
 import difflib
 import itertools
 import math
@@ -19,7 +18,7 @@ import pandas as pd
 
 from .batch import batch_driveoffs
 from .units import QuantityError
-from .vehicle import SCHEMA, Field, attribute_path, validate_value
+from .vehicle import SCHEMA, Field, validate_value, vehicle_value, with_values
 
 #: Members integrated per batch call: progress is reported between calls.
 BLOCK = 3000
@@ -55,7 +54,7 @@ class Axis:
 
 
 def column_name(key: str) -> str:
-    """``key`` with its SI unit appended (``vehicle.mass_kg``, ``driver.launch_speed_rad_per_s``); plain numbers bare."""
+    """``key`` with its SI unit appended (``vehicle.mass_kg``, ``driver.launch_speed_rad_per_s``), a number bare."""
     unit = SCHEMA[key].unit
     if not unit:
         return key
@@ -155,14 +154,6 @@ def parse_profiles(text: str) -> list:
     return profiles
 
 
-def _with_value(obj, path, value):
-    """A copy of the (nested) dataclass ``obj`` with the attribute at dotted ``path`` replaced."""
-    head, _, rest = path.partition(".")
-    if not rest:
-        return dataclasses.replace(obj, **{head: float(value)})
-    return dataclasses.replace(obj, **{head: _with_value(getattr(obj, head), rest, value)})
-
-
 def grid_vehicles(vehicle, axes):
     """The vehicle at every point of the full grid of ``axes`` (the last axis fastest), and the points.
 
@@ -174,14 +165,9 @@ def grid_vehicles(vehicle, axes):
     ------
     SweepError
     """
-    paths = [attribute_path(a.key) for a in axes]
+    keys = [a.key for a in axes]
     points = list(itertools.product(*(a.values for a in axes)))
-    vehicles = []
-    for point in points:
-        v = vehicle
-        for path, value in zip(paths, point):
-            v = _with_value(v, path, value)
-        vehicles.append(v)
+    vehicles = [with_values(vehicle, dict(zip(keys, point))) for point in points]
     _check_cross_references(vehicle, axes, points)
     return vehicles, points
 
@@ -193,10 +179,7 @@ def _check_cross_references(vehicle, axes, points):
     def value_of(key, point):
         if key in varied:
             return point[varied.index(key)]
-        obj = vehicle
-        for name in attribute_path(key).split("."):
-            obj = getattr(obj, name)
-        return obj
+        return vehicle_value(vehicle, key)
 
     for key, entry in SCHEMA.items():
         if not isinstance(entry, Field):

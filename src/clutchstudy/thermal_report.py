@@ -13,7 +13,6 @@ import textwrap
 
 import numpy as np
 import pandas as pd
-
 from matplotlib.figure import Figure
 
 from . import clutch, life, thermal
@@ -21,7 +20,7 @@ from .calibration import load_report, section42_paper
 from .cycle import CycleError, run_cycle
 from .driveoff import LaunchError
 from .model import build_model
-from .plots import PAPER_COLOUR, MEASURED_COLOUR, _temperature_figure, plot_life_curve
+from .plots import MEASURED_COLOUR, PAPER_COLOUR, _temperature_figure, plot_life_curve
 
 CELSIUS = 273.15
 _W_PER_CM2 = 1e4  # W/m^2 per W/cm^2

@@ -14,6 +14,7 @@ mapping onto the dataclasses and the commented template
 """
 from __future__ import annotations
 
+import dataclasses
 import difflib
 import functools
 import os
@@ -29,12 +30,12 @@ import yaml
 
 import clutchstudy
 from clutchstudy.life import LifeCurveError, load_life_curve
-from clutchstudy.parameters import (Body, Clutch, Driveline, Driver, Engine, Life, Road, Shaft,
-                                    Thermal, VehicleSpec)
+from clutchstudy.parameters import Body, Clutch, Driveline, Driver, Engine, Life, Road, Shaft, Thermal, VehicleSpec
 from clutchstudy.units import DIMENSION_NAMES, QuantityError, convert, describe_unit, parse_quantity, shown
 
 #: The life curve that ``life.curve_file: reference`` names.
-REFERENCE_LIFE_CURVE = Path(clutchstudy.__file__).resolve().parent / "data" / "life" / "coelho-rabelo-2011-reconstructed.yaml"
+REFERENCE_LIFE_CURVE = (Path(clutchstudy.__file__).resolve().parent / "data" / "life"
+                        / "coelho-rabelo-2011-reconstructed.yaml")
 
 #: Tyre size designation: section width (mm) / aspect ratio (%) R rim diameter (in).
 TYRE_PATTERN = re.compile(r"\d+(\.\d+)?/\d+(\.\d+)? ?R ?\d+(\.\d+)?")
@@ -560,7 +561,8 @@ SCHEMA: dict[str, Section | Field] = {
         (FRICTION,)),
     "clutch.fade_temperature": Field(
         "quantity", "K", "facing temperature above which mu falls", "150 degC",
-        "150-250 degC for organic facings", "facing supplier's fade test", (ABOVE_ABSOLUTE_ZERO, between(0, 600, "degC"))),
+        "150-250 degC for organic facings", "facing supplier's fade test",
+        (ABOVE_ABSOLUTE_ZERO, between(0, 600, "degC"))),
     "clutch.fade_rate": Field(
         "quantity", "1/K", "relative fall of mu per kelvin above the fade temperature",
         "0.001 1/K", "0-0.003 1/K", "facing supplier's fade test", (NON_NEGATIVE,)),
@@ -732,6 +734,36 @@ def attribute_path(key):
     return ".".join(owner + ["_".join(flat)])
 
 
+def vehicle_value(vehicle, key):
+    """The value of ``vehicle`` (a :class:`VehicleSpec`) at the dotted vehicle-file ``key``, SI."""
+    return functools.reduce(getattr, attribute_path(key).split("."), vehicle)
+
+
+def with_values(vehicle, values: dict):
+    """A copy of ``vehicle`` with the values at dotted vehicle-file keys replaced.
+
+    Parameters
+    ----------
+    vehicle : VehicleSpec
+    values : dict
+        Dotted vehicle-file key (``"vehicle.mass"``, ``"engine.full_load.speed"``) -> value, SI.
+
+    Returns
+    -------
+    VehicleSpec
+        The other values shared with ``vehicle`` (the specs are frozen).
+    """
+    for key, value in values.items():
+        vehicle = _replaced(vehicle, attribute_path(key).split("."), value)
+    return vehicle
+
+
+def _replaced(spec, names, value):
+    head, *rest = names
+    new = _replaced(getattr(spec, head), rest, value) if rest else float(value)
+    return dataclasses.replace(spec, **{head: new})
+
+
 # --------------------------------------------------------------------------- reading values
 
 def _is_number(value):
@@ -803,10 +835,12 @@ def _read_sources(raw, field, key):
     sources = {}
     for name, entry in raw.items():
         if name not in known:
-            raise QuantityError(key, raw, field.expected(), f"no such value or section: {name!r}{_suggest(name, known)}")
+            raise QuantityError(key, raw, field.expected(),
+                                f"no such value or section: {name!r}{_suggest(name, known)}")
         if not isinstance(entry, dict) or not set(entry) <= set(SOURCE_ENTRY_KEYS):
             raise QuantityError(key, raw, field.expected(),
-                                f"the entry of {name} must be a mapping with keys among " + ", ".join(SOURCE_ENTRY_KEYS))
+                                f"the entry of {name} must be a mapping with keys among "
+                                + ", ".join(SOURCE_ENTRY_KEYS))
         if entry.get("status") not in SOURCE_STATUSES:
             raise QuantityError(key, raw, field.expected(), f"the status of {name} must be one of "
                                 + ", ".join(SOURCE_STATUSES) + f", got {entry.get('status')!r}")

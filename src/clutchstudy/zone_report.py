@@ -7,8 +7,6 @@ the specific energy along mass and grade for the three pedal profiles.
 """
 from __future__ import annotations
 
-import dataclasses
-
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
@@ -16,16 +14,11 @@ import pandas as pd
 from .driveoff import LaunchError, simulate, simulate_driveoff
 from .model import build_model
 from .pedal import PROFILES
+from .vehicle import with_values
 
 #: Colours of the statuses on the regime map (colour-blind-safe Okabe-Ito).
 STATUS_COLOURS = {"fixed_point": "#0072B2", "release_limited": "#E69F00", "lock_boundary": "#009E73",
                   "no_fixed_point": "#D55E00", "not_converged": "#CC79A7", "cannot launch": "#000000"}
-
-
-def with_mass_and_grade(vehicle, mass, grade):
-    """A copy of ``vehicle`` with another mass (kg) and grade (rise over run)."""
-    return dataclasses.replace(vehicle, body=dataclasses.replace(vehicle.body, mass=float(mass)),
-                               road=dataclasses.replace(vehicle.road, grade=float(grade)))
 
 
 def slip_time_map(vehicle, profile, zones) -> pd.DataFrame:
@@ -77,7 +70,7 @@ def regime_grid(vehicle, masses, grades, profiles=(1, 2, 3)) -> pd.DataFrame:
     rows = []
     for grade in grades:
         for mass in masses:
-            variant = with_mass_and_grade(vehicle, mass, grade)
+            variant = with_values(vehicle, {"vehicle.mass": mass, "road.grade": grade})
             model = build_model(variant)
             for profile in profiles:
                 try:
