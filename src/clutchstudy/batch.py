@@ -32,6 +32,7 @@ import pandas as pd
 from numba import njit, prange
 
 from . import NUMBA_CACHE, clutch, life, limits, pedal, thermal
+from .cycle import assess_wear, drive_off_place, overlong_reason, unsound_reason
 from .driveoff import FIXED_POINT_TOLERANCE, SOUND_STATUSES, STATUSES, ReleaseSearch, _launch_error, simulate_driveoff
 from .integrator import COLUMNS, OUT, STALLED, SUMMARY, SYNCHRONISED, TIMED_OUT, integrate_driveoff
 from .model import DEFAULT_STEP, ModelStack, build_model_stack, kernel_inputs, step_inputs
@@ -625,13 +626,13 @@ def batch_cycles(vehicles, profiles, drive_offs: int, interval: float, initial_t
         out, _ = _solve(numerics, kth, temps, guess, None if zones is None else zones[:, k].copy(), threads,
                         presolve)
         duration = out.summary[:, OUT["end_time_s"]]
+        place = [drive_off_place(k + 1, drive_offs, temps[i, 0]) for i in range(n)]
         for i in np.flatnonzero((error == "") & (out.failure >= 0)):
-            error[i] = f"drive-off {k + 1}: cannot launch: {_failure_text(stack, kth, out, i)}"
+            error[i] = f"{place[i]}: cannot launch: {_failure_text(stack, kth, out, i)}"
         for i in np.flatnonzero((error == "") & ~np.isin(out.status, SOUND_STATUSES)):
-            error[i] = f"drive-off {k + 1}: no sound answer ({out.status[i]}): {BATCH_STATUSES[out.status[i]]}"
+            error[i] = unsound_reason(place[i], out.status[i])
         for i in np.flatnonzero((error == "") & (duration > interval)):
-            error[i] = (f"drive-off {k + 1} lasts {duration[i]:.1f} s (slip and lock-up check), longer than "
-                        f"the {interval:g} s interval")
+            error[i] = f"{place[i]}: {overlong_reason(k + 1, duration[i], interval)}"
         alive = error == ""
         cooled = np.full((n, 3), np.nan)
         end = out.summary[:, OUT["end_plate_temp_K"]:OUT["end_housing_temp_K"] + 1]
@@ -671,30 +672,15 @@ def _cycle_summary(vehicle, area, mine, energies, error, duty, extrapolate):
            "wear_mm3": np.nan, "wear_percent": np.nan, "error": error}
     if error:
         return row
-    power = life.mean_specific_friction_power(energies, area, duty)
     try:
-        life_s, outside = life.clutch_life(power, _life_curve(vehicle.life.curve_file),
-                                           vehicle.life.extrapolate if extrapolate is None else extrapolate)
+        wear = assess_wear(vehicle, energies, area, duty, life.cached_life_curve(vehicle.life.curve_file), extrapolate)
     except life.LifeCurveRangeError as exc:
         row["error"] = str(exc)
         return row
-    c = vehicle.clutch
-    allowance = life.wear_allowance(c.faces, vehicle.life.rivet_allowance, area / c.faces)
-    wear = life.wear_volume(allowance, duty, life_s)
-    row.update({"mean_specific_friction_power_W_per_cm2": power / 1e4, "life_h": life_s / 3600.0,
-                "life_extrapolated": bool(outside), "wear_mm3": wear * 1e9,
-                "wear_percent": life.wear_percent(wear, allowance)})
+    row.update({"mean_specific_friction_power_W_per_cm2": wear.mean_specific_friction_power / 1e4,
+                "life_h": wear.life_s / 3600.0, "life_extrapolated": wear.life_extrapolated,
+                "wear_mm3": wear.wear_m3 * 1e9, "wear_percent": wear.wear_percent})
     return row
-
-
-_life_curves = {}
-
-
-def _life_curve(path):
-    """The life curve in ``path``, read once per process."""
-    if path not in _life_curves:
-        _life_curves[path] = life.load_life_curve(path)
-    return _life_curves[path]
 
 
 def batch_benchmark(n: int = 1000, repeats: int = 10, vehicle=None, threads=None, sample: int = 20) -> dict:

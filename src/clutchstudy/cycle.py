@@ -83,6 +83,62 @@ class CycleResult:
         }
 
 
+def drive_off_place(index: int, drive_offs: int, plate_temperature: float) -> str:
+    """Which drive-off of a cycle a message is about: "drive-off 3 of 100, plate at 142 degC" (K in)."""
+    return f"drive-off {index} of {drive_offs}, plate at {plate_temperature - 273.15:.0f} degC"
+
+
+def unsound_reason(place: str, status: str) -> str:
+    """Why a cycle stops at a drive-off whose status is not sound (:data:`clutchstudy.driveoff.STATUSES`)."""
+    return f"{place}: no sound answer ({status}): {STATUSES[status]}"
+
+
+def overlong_reason(index: int, duration: float, interval: float) -> str:
+    """Why a cycle stops at a drive-off that lasts longer than the interval to the next one (s)."""
+    return (f"drive-off {index} lasts {duration:.1f} s (slip and lock-up check), longer than the "
+            f"{interval:g} s interval")
+
+
+@dataclass(frozen=True)
+class WearAssessment:
+    """Life and wear of a clutch on a duty of drive-offs (Section 4.2), SI."""
+
+    mean_specific_friction_power: float  #: W/m², the duty's mean
+    life_s: float  #: NaN without a life curve
+    life_extrapolated: bool  #: the power lies outside the life curve's range
+    wear_allowance_m3: float
+    wear_m3: float  #: wear over the duty
+    wear_percent: float  #: of the allowance
+
+
+def assess_wear(vehicle: VehicleSpec, energies, friction_area: float, duty: float, curve=None,
+                extrapolate: bool | None = None) -> WearAssessment:
+    """Life and wear of ``vehicle``'s clutch on a duty of ``duty`` s whose drive-offs dissipate ``energies`` (J).
+
+    Parameters
+    ----------
+    curve : clutchstudy.life.LifeCurve, optional
+        The life curve; without it life and wear are NaN.
+    extrapolate : bool, optional
+        Allow the curve beyond its ends; default the vehicle's ``life.extrapolate``.
+
+    Raises
+    ------
+    clutchstudy.life.LifeCurveRangeError
+        The power lies outside the curve's range and extrapolation is not allowed.
+    """
+    power = life.mean_specific_friction_power(np.asarray(energies), friction_area, duty)
+    if curve is None:
+        life_s, extrapolated = float("nan"), False
+    else:
+        life_s, extrapolated = life.clutch_life(power, curve, vehicle.life.extrapolate if extrapolate is None
+                                                else extrapolate)
+    c = vehicle.clutch
+    allowance = life.wear_allowance(c.faces, vehicle.life.rivet_allowance, friction_area / c.faces)
+    wear = life.wear_volume(allowance, duty, life_s)
+    return WearAssessment(power, life_s, bool(extrapolated), allowance, wear, life.wear_percent(wear, allowance))
+
+
 def run_cycle(vehicle: VehicleSpec, profile: int, drive_offs: int, interval: float, initial_temperatures=None,
               progress=None, assess_life: bool = True, allow_incomplete: bool = False) -> CycleResult:
     """K drive-offs, one every ``interval`` s, integrated as one thermal history.
@@ -122,7 +178,7 @@ def run_cycle(vehicle: VehicleSpec, profile: int, drive_offs: int, interval: flo
     first, failure, failure_status = None, None, None
     for index in range(drive_offs):
         start = index * interval
-        where = f"drive-off {index + 1} of {drive_offs}, plate at {temps[0] - 273.15:.0f} degC"
+        where = drive_off_place(index + 1, drive_offs, temps[0])
         try:
             result = simulate_driveoff(vehicle, profile, model=model, temperatures=temps, initial_guess=guess)
         except LaunchError as error:
@@ -131,7 +187,7 @@ def run_cycle(vehicle: VehicleSpec, profile: int, drive_offs: int, interval: flo
             failure, failure_status = f"{where}: cannot launch: {error}", "cannot_launch"
             break
         if not result.sound:
-            reason = f"{where}: no sound answer ({result.status}): {STATUSES[result.status]}"
+            reason = unsound_reason(where, result.status)
             if not allow_incomplete or first is None:
                 raise UnsoundResult(reason, result.status)
             failure, failure_status = reason, result.status
@@ -139,8 +195,7 @@ def run_cycle(vehicle: VehicleSpec, profile: int, drive_offs: int, interval: flo
         h = result.simulation.history
         duration = h[-1, COL["time_s"]]
         if duration > interval:
-            reason = (f"drive-off {index + 1} lasts {duration:.1f} s (slip and lock-up check), longer than the "
-                      f"{interval:g} s interval")
+            reason = overlong_reason(index + 1, duration, interval)
             if not allow_incomplete or first is None:
                 raise CycleError(reason)
             failure, failure_status = f"{where}: {reason}", "longer_than_interval"
@@ -174,18 +229,11 @@ def run_cycle(vehicle: VehicleSpec, profile: int, drive_offs: int, interval: flo
     history[["plate_temp_C", "flywheel_temp_C", "housing_temp_C"]] -= 273.15
     history["drive_off"] = history["drive_off"].astype(int)
     energies = np.array(energies)
-    duty = len(energies) * interval
-    power = life.mean_specific_friction_power(energies, model.friction_area, duty)
-    if assess_life and failure is None:
-        curve = life.load_life_curve(vehicle.life.curve_file)
-        life_s, extrapolated = life.clutch_life(power, curve, extrapolate=vehicle.life.extrapolate)
-    else:
-        life_s, extrapolated = float("nan"), False
-    c = vehicle.clutch
-    allowance = life.wear_allowance(c.faces, vehicle.life.rivet_allowance, model.friction_area / c.faces)
-    wear = life.wear_volume(allowance, duty, life_s)
+    curve = life.cached_life_curve(vehicle.life.curve_file) if assess_life and failure is None else None
+    wear = assess_wear(vehicle, energies, model.friction_area, len(energies) * interval, curve)
     return CycleResult(vehicle=vehicle, profile=profile, interval=interval, drive_offs=pd.DataFrame(rows),
-                       history=history, energies=energies, mean_specific_friction_power=power, life_s=life_s,
-                       life_extrapolated=extrapolated, wear_allowance_m3=allowance, wear_m3=wear,
-                       wear_percent=life.wear_percent(wear, allowance), first=first, failure=failure,
-                       failure_status=failure_status)
+                       history=history, energies=energies,
+                       mean_specific_friction_power=wear.mean_specific_friction_power, life_s=wear.life_s,
+                       life_extrapolated=wear.life_extrapolated,
+                       wear_allowance_m3=wear.wear_allowance_m3, wear_m3=wear.wear_m3, wear_percent=wear.wear_percent,
+                       first=first, failure=failure, failure_status=failure_status)

@@ -154,6 +154,23 @@ def _read_only(array):
     return array
 
 
+_CURVES: dict = {}
+
+
+def cached_life_curve(path) -> LifeCurve:
+    """:func:`load_life_curve`, read once per process for each version of the file.
+
+    A cycle of a batch reads the curve once per member; the file's size and
+    modification time are part of the key, so a curve rewritten meanwhile
+    (by ``clutchstudy calibrate``) is read again.
+    """
+    info = Path(path).stat()
+    key = (str(Path(path).resolve()), info.st_mtime_ns, info.st_size)
+    if key not in _CURVES:
+        _CURVES[key] = load_life_curve(path)
+    return _CURVES[key]
+
+
 def load_life_curve(path) -> LifeCurve:
     """Read and validate a life-curve file.
 
