@@ -1,4 +1,4 @@
-"""Studies beyond the paper: sensitivity, driver variability, design space, errata (issue 7).
+"""Studies beyond the paper: sensitivity, driver variability, design space, errata.
 
 Small functions the "Beyond the paper" pages call.  All of them run the
 lead's drive-off model through :mod:`clutchstudy.batch` with the single

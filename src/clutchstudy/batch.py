@@ -1,4 +1,4 @@
-"""Many drive-offs in one call: vehicles x profiles x parameter values (issue 7).
+"""Many drive-offs in one call: vehicles x profiles x parameter values.
 
 Each batch member is one vehicle (e.g. a copy with one parameter changed by
 :func:`clutchstudy.vehicle.with_values`) launched with one pedal
@@ -38,6 +38,7 @@ from .integrator import COLUMNS, OUT, STALLED, SUMMARY, SYNCHRONISED, TIMED_OUT,
 from .model import DEFAULT_STEP, ModelStack, build_model_stack, kernel_inputs, step_inputs
 from .parameters import VehicleSpec
 from .statespace import repeated_step
+from .thermal import CELSIUS
 
 #: Integration step of the batch, s: twice the single drive-off's
 #: (:data:`clutchstudy.model.DEFAULT_STEP`), which halves the work of a sweep.
@@ -108,8 +109,6 @@ RESULT_COLUMNS = ("profile", "status", "sound", "zone_duration_s", "slip_time_s"
                   "specific_energy_J_per_cm2", "lock_speed_ratio", *LIMIT_COLUMNS, "limits_exceeded",
                   "iterations", "presolve_iterations", "error")
 
-#: K at 0 °C.
-CELSIUS = 273.15
 
 _SLIP = OUT["slip_time_s"]
 

@@ -8,7 +8,7 @@ reference outputs and the HTML build itself executes nothing
 the whole book is staged, executed and built in a separate folder; ``book/``
 is never touched.
 
-Outputs are guarded (issue: nothing lost, nothing crashes): a build writes
+Outputs are guarded (nothing lost, nothing crashes): a build writes
 only into a folder it made (it holds the ``MARKER`` file) or an empty or absent
 one, never inside the repository's sources; one build at a time per output
 (a lock file beside it); leftovers of killed builds are removed by the next;

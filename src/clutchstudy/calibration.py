@@ -1,4 +1,4 @@
-"""Calibration of the reference truck's free parameters (issue: reference vehicle and calibration).
+"""Calibration of the reference truck's free parameters.
 
 The paper gives results, not inputs.  A small, named set of parameters that no
 public source gives is fitted, block by block, to a named subset of the
@@ -41,6 +41,7 @@ from .linear import linear_model
 from .model import build_model
 from .outputs import write_together
 from .paperdata import load_section4, load_table1
+from .thermal import CELSIUS
 from .vehicle import (
     REFERENCE_LIFE_CURVE,
     VehicleFileError,
@@ -50,8 +51,6 @@ from .vehicle import (
     vehicle_value,
     with_values,
 )
-
-CELSIUS = 273.15
 
 #: Largest residual of a calibration target, percent, that counts as fitted: the reference truck's
 #: are below 0.001 %; a file whose other values keep the fit from the targets is refused, not written.

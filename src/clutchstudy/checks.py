@@ -23,6 +23,7 @@ from . import clutch, engine, life
 from .model import build_model, reduced_resistance
 from .parameters import VehicleSpec
 from .paths import REFERENCE_VEHICLE, REPO_ROOT
+from .thermal import CELSIUS
 from .units import printable
 
 #: Range of the clutch capacity at the end of the modulation zone, as a multiple
@@ -30,11 +31,7 @@ from .units import printable
 #: expected to exist.  Below 1 the clutch takes less than the engine gives and
 #: the launch may not synchronise, or only after a long slip; far above, the
 #: clutch grabs before the zone ends, so the engine stalls or the iteration
-#: slides towards a false lock-up (NOTES, pitfalls).  The reference truck's
-#: calibration lands at 1.27; scanning its modulation-end travel, profile 1
-#: slips about 5 s at 1.0 and 1.4 s at 1.39, and the engine stalls from 1.44.
-#: (Those figures are of the earlier driver without a governor and region E;
-#: the recalibrated reference lands at 1.15.)
+#: slides towards a false lock-up (``clutchstudy check`` prints the vehicle's own ratio).
 CAPACITY_RATIO_RANGE = (1.0, 1.4)
 
 #: Largest gross combination weight of a tractor and semitrailer in the EU
@@ -44,7 +41,6 @@ LEGAL_COMBINATION_MASS = 44e3
 #: Largest load of one driven axle, and of a driven tandem (Directive 96/53/EC), kg.
 LEGAL_DRIVEN_AXLE_LOAD = {1: 11.5e3, 2: 19e3}
 
-_CELSIUS = 273.15
 
 #: The reference truck's file, whose name and calibration a copy should not keep.
 REFERENCE_FILE = REPO_ROOT / REFERENCE_VEHICLE
@@ -338,7 +334,7 @@ def vehicle_warnings(vehicle: VehicleSpec, summary: dict | None = None) -> list[
             f"With a faded clutch the capacity at the end of the modulation zone falls below the road load at "
             f"rest ({road:.0f} N*m; {s['capacity_end_of_zone_min_mu_N_m']:.0f} N*m at "
             f"clutch.minimum_friction_coefficient): drive-offs with the plate above "
-            f"{s['synchronisation_limit_temperature_K'] - _CELSIUS:.0f} degC will not synchronise.")
+            f"{s['synchronisation_limit_temperature_K'] - CELSIUS:.0f} degC will not synchronise.")
     if s["engine_torque_at_launch_N_m"] <= 0.0:
         found.append(
             "The engine gives no torque at driver.launch_speed (it is at or above the governed speed of "
@@ -349,13 +345,13 @@ def vehicle_warnings(vehicle: VehicleSpec, summary: dict | None = None) -> list[
             s["friction_coefficient_initial"] <= c.minimum_friction_coefficient:
         found.append(
             f"The friction coefficient is already at its floor ({c.minimum_friction_coefficient:.2f}) at the "
-            f"initial plate temperature ({t_plate - _CELSIUS:.0f} degC, fade floor from "
-            f"{s['fade_floor_temperature_K'] - _CELSIUS:.0f} degC): check thermal.initial_plate_temperature "
+            f"initial plate temperature ({t_plate - CELSIUS:.0f} degC, fade floor from "
+            f"{s['fade_floor_temperature_K'] - CELSIUS:.0f} degC): check thermal.initial_plate_temperature "
             f"and the clutch fade values.")
     elif t_plate > c.fade_temperature and c.fade_rate > 0.0:
         found.append(
-            f"The initial plate temperature ({t_plate - _CELSIUS:.0f} degC) is above clutch.fade_temperature "
-            f"({c.fade_temperature - _CELSIUS:.0f} degC): the first drive-off starts with a faded mu of "
+            f"The initial plate temperature ({t_plate - CELSIUS:.0f} degC) is above clutch.fade_temperature "
+            f"({c.fade_temperature - CELSIUS:.0f} degC): the first drive-off starts with a faded mu of "
             f"{s['friction_coefficient_initial']:.3f}.")
     return found + copy_warnings(vehicle)
 
@@ -437,7 +433,7 @@ def _line(summary, key, label, unit, factor, fmt):
     value = summary[key]
     if not np.isfinite(value):
         return f"  {label:<46} {'never':>12}"
-    value = value - _CELSIUS if unit == "degC" else value * factor
+    value = value - CELSIUS if unit == "degC" else value * factor
     return f"  {label:<46} {value:>12{fmt}} {unit}".rstrip()
 
 

@@ -20,7 +20,7 @@ def friction_area(outer_radius, inner_radius, faces):
 def mean_radius_uniform_pressure(outer_radius, inner_radius):
     """Effective friction radius under uniform pressure, m (Eq. 3 as corrected).
 
-    The paper prints 2(R_o³ - R_i³) / 2(R_o² - R_i²) (NOTES erratum 1); the
+    The paper prints 2(R_o³ - R_i³) / 2(R_o² - R_i²) (erratum 1); the
     uniform-pressure integral gives (2/3)(R_o³ - R_i³)/(R_o² - R_i²), 172.0 mm
     for the 430 mm clutch.
     """

@@ -1,7 +1,7 @@
 """Repeated drive-offs with cooling between them (Sections 2.2, 3.2, 4.2).
 
 Drive-offs start every ``interval`` seconds, so a duty cycle of K drive-offs
-lasts K × interval (the duty time of the paper's wear arithmetic, NOTES).
+lasts K × interval (the duty time of the paper's wear arithmetic, Section 4.2).
 During each drive-off the friction power heats plate and flywheel and the
 friction coefficient follows the plate temperature (the paper's "thermal
 heritage"); from the lasting lock-up to the next start the network cools with
@@ -20,6 +20,7 @@ from .integrator import COL
 from .limits import FACING_DEGRADATION_TEMPERATURE
 from .model import build_model
 from .parameters import VehicleSpec
+from .thermal import CELSIUS
 
 #: Spacing of the cooling samples kept in the temperature history, s.
 COOLING_SAMPLE = 1.0
@@ -53,7 +54,7 @@ class CycleResult:
     @property
     def facing_overheated(self) -> bool:
         """Whether the plate passed the temperature at which an organic facing degrades (limits module)."""
-        return bool(self.history["plate_temp_C"].max() + 273.15 > FACING_DEGRADATION_TEMPERATURE)
+        return bool(self.history["plate_temp_C"].max() + CELSIUS > FACING_DEGRADATION_TEMPERATURE)
 
     @property
     def duty_time(self):
@@ -73,7 +74,7 @@ class CycleResult:
             "final_flywheel_temp_C": float(d["flywheel_temp_C"].iloc[-1]),
             "final_housing_temp_C": float(d["housing_temp_C"].iloc[-1]),
             "max_plate_temp_C": float(self.history["plate_temp_C"].max()),
-            "facing_degradation_temp_C": FACING_DEGRADATION_TEMPERATURE - 273.15,
+            "facing_degradation_temp_C": FACING_DEGRADATION_TEMPERATURE - CELSIUS,
             "facing_overheated": self.facing_overheated,
             "mean_specific_friction_power_W_per_cm2": self.mean_specific_friction_power / 1e4,
             "life_h": self.life_s / 3600.0,
@@ -85,7 +86,7 @@ class CycleResult:
 
 def drive_off_place(index: int, drive_offs: int, plate_temperature: float) -> str:
     """Which drive-off of a cycle a message is about: "drive-off 3 of 100, plate at 142 degC" (K in)."""
-    return f"drive-off {index} of {drive_offs}, plate at {plate_temperature - 273.15:.0f} degC"
+    return f"drive-off {index} of {drive_offs}, plate at {plate_temperature - CELSIUS:.0f} degC"
 
 
 def unsound_reason(place: str, status: str) -> str:
@@ -217,16 +218,16 @@ def run_cycle(vehicle: VehicleSpec, profile: int, drive_offs: int, interval: flo
             "iterations": result.iterations,
             "status": result.status,
             "zone_duration_s": result.zone_duration,
-            "plate_temp_C": temps[0] - 273.15,
-            "flywheel_temp_C": temps[1] - 273.15,
-            "housing_temp_C": temps[2] - 273.15,
+            "plate_temp_C": temps[0] - CELSIUS,
+            "flywheel_temp_C": temps[1] - CELSIUS,
+            "housing_temp_C": temps[2] - CELSIUS,
         })
         guess = result.slip_time
         if progress is not None:
             progress(index + 1, drive_offs)
     history = pd.DataFrame(np.vstack(pieces), columns=["time_s", "plate_temp_C", "flywheel_temp_C", "housing_temp_C",
                                                       "drive_off"])
-    history[["plate_temp_C", "flywheel_temp_C", "housing_temp_C"]] -= 273.15
+    history[["plate_temp_C", "flywheel_temp_C", "housing_temp_C"]] -= CELSIUS
     history["drive_off"] = history["drive_off"].astype(int)
     energies = np.array(energies)
     curve = life.cached_life_curve(vehicle.life.curve_file) if assess_life and failure is None else None

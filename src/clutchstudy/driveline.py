@@ -3,7 +3,7 @@
 Every quantity is reduced to the transmission input shaft.  The paper's
 Eqs. 7, 11, 21 and 25-28 multiply stiffnesses already divided by i_t² by angle
 differences that are not reduced (θ_T/i_t - θ_D), which is inconsistent by a
-gear ratio (NOTES erratum 3).  Here every angle is reduced too: the final-drive
+gear ratio (erratum 3).  Here every angle is reduced too: the final-drive
 side angle is i_t θ_D and the wheel angle i_t i_f θ_W, so a spring's reduced
 energy ½ K_R (φ_a - φ_b)² equals its physical energy ½ K (θ_a - θ_b)².
 
@@ -22,7 +22,7 @@ import numpy as np
 
 
 def polar_moment_hollow(outer_diameter, inner_diameter):
-    """Polar second moment of a (hollow) circular section, π (D⁴ - d⁴)/32, m⁴ (Eq. 5, NOTES erratum 8)."""
+    """Polar second moment of a (hollow) circular section, π (D⁴ - d⁴)/32, m⁴ (Eq. 5, erratum 8)."""
     return np.pi * (outer_diameter**4 - inner_diameter**4) / 32.0
 
 
@@ -51,7 +51,7 @@ def vehicle_inertia(mass, dynamic_radius, wheel_inertia, wheels):
 
 
 def rigid_equivalent_inertia(input_inertia, final_drive_inertia, vehicle_inertia, gear_ratio, final_drive_ratio):
-    """Inertia of a rigid driveline at the input shaft, kg m² (NOTES erratum 3).
+    """Inertia of a rigid driveline at the input shaft, kg m² (erratum 3).
 
     J_eq = I_T + I_D / i_t² + I_V / (i_t i_f)².
     """

@@ -34,6 +34,7 @@ from . import clutch, limits, pedal
 from .integrator import COL, COLUMNS, OUT, STALLED, SUMMARY, SYNCHRONISED, integrate_driveoff
 from .model import MAX_DRIVEOFF_TIME, DriveOffModel, build_model
 from .parameters import VehicleSpec
+from .thermal import CELSIUS
 
 #: Relative tolerance of the paper's stopping rule, 1 % (Eq. 4).
 SLIP_TIME_TOLERANCE = 0.01
@@ -339,7 +340,7 @@ class DriveOffResult:
         df["wheel_speed_rad_s"] = df["wheel_speed_rad_s"] / total
         df["pedal_position"] = pedal.pedal_position(df["time_s"] / self.simulation.zone_duration, self.profile)
         for node in ("plate", "flywheel", "housing"):
-            df[f"{node}_temp_C"] = df.pop(f"{node}_temp_K") - 273.15
+            df[f"{node}_temp_C"] = df.pop(f"{node}_temp_K") - CELSIUS
         df["locked"] = df["locked"].astype(bool)
         df["held"] = df["held"].astype(bool)
         return df

@@ -18,7 +18,7 @@ from scipy.optimize import brentq
 
 from . import pedal
 from .driveoff import simulate_driveoff
-from .paperdata import load_figures, load_table1
+from .paperdata import deviation_percent, load_figures, load_table1
 from .parameters import VehicleSpec
 from .plots import MEASURED_COLOUR, MODEL_COLOURS, RAD_S_TO_RPM
 from .report import calibrated_to_paper
@@ -401,13 +401,6 @@ def zone_for_slip_time(vehicle: VehicleSpec, profile: int, slip_time: float, bra
     except ValueError:
         raise ValueError(f"no release time between {low:.2f} and {high:.2f} s gives a {slip_time:.2f} s slip "
                          f"with profile {profile}") from None
-
-
-def deviation_percent(model, reference):
-    """(model - reference) / reference, % (None if either is missing)."""
-    if model is None or reference is None or pd.isna(model) or pd.isna(reference):
-        return None
-    return 100.0 * (model - reference) / reference
 
 
 def compare_with_test(values: Mapping[str, tuple], measured_slip_time: float,

@@ -8,7 +8,7 @@ def full_load_torque(speed, table_speed, table_torque):
     """Engine torque at wide-open throttle, interpolated in the full-load table.
 
     The table's last point is the governed speed with zero torque, so an
-    unloaded engine settles there instead of running away (NOTES, pitfalls).
+    unloaded engine settles there instead of running away.
 
     Parameters
     ----------

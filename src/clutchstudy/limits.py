@@ -15,6 +15,7 @@ import numpy as np
 import pandas as pd
 
 from .integrator import OUT
+from .thermal import CELSIUS
 
 #: Standard gravity, m/s².
 GRAVITY = 9.80665
@@ -125,7 +126,7 @@ def launch_values(vehicle, reduced, summary) -> dict:
         "minimum_engine_speed": (summary[OUT["min_engine_speed_rad_s"]] * rpm, vehicle.engine.idle_speed * rpm),
         "maximum_engine_speed": (summary[OUT["max_engine_speed_rad_s"]] * rpm,
                                  vehicle.engine.full_load_speed[-1] * rpm),
-        "plate_temperature": (summary[OUT["end_plate_temp_K"]] - 273.15, FACING_DEGRADATION_TEMPERATURE - 273.15),
+        "plate_temperature": (summary[OUT["end_plate_temp_K"]] - CELSIUS, FACING_DEGRADATION_TEMPERATURE - CELSIUS),
     }
 
 

@@ -30,7 +30,7 @@ MAX_DRIVEOFF_TIME = 45.0
 
 @dataclass(frozen=True)
 class ReducedDriveline:
-    """The driveline reduced to the input shaft (NOTES erratum 3 resolved)."""
+    """The driveline reduced to the input shaft (erratum 3 resolved)."""
 
     input_inertia: float  #: I_T, kg m²
     final_drive_inertia: float  #: I_D,R = I_D / i_t², kg m²
@@ -197,7 +197,7 @@ def lockup_hold_time(red: ReducedDriveline, engine_inertia):
     and input shaft against the vehicle through the drive shafts): by then the
     wind-up that a fast engagement stores has swung back once, so a lock that
     survives it is not the brief first touch of a light input shaft
-    (NOTES, pitfalls).  About 1.5 s for the reference truck in first gear.
+   .  About 1.5 s for the reference truck in first gear.
     Broadcasts over a ``red`` holding arrays.
     """
     A, _ = driveline.reduced_state_matrices(red.input_inertia + engine_inertia, red.final_drive_inertia,

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from typing import Any
 
+import numpy as np
 import pandas as pd
 import yaml
 
@@ -29,6 +30,21 @@ TABLE1_COLUMNS = (
 
 #: Rows of Table 1, in the paper's order.
 TABLE1_ROWS = ("linear model", "profile 1", "profile 2", "profile 3", "experiment")
+
+
+def deviation_percent(model, reference):
+    """100 (model − reference) / reference, %: how far a number lies from the paper's (or a test's).
+
+    Scalars give None where either is missing (None or NaN); arrays and
+    Series give the elementwise deviation, NaN where either is missing.
+    """
+    if model is None or reference is None:
+        return None
+    if np.ndim(model) == 0 and np.ndim(reference) == 0:
+        if pd.isna(model) or pd.isna(reference):
+            return None
+        return 100.0 * (model - reference) / reference
+    return 100.0 * (np.asarray(model, dtype=float) - reference) / reference
 
 
 def _read_yaml(name: str) -> Any:

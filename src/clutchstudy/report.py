@@ -26,10 +26,10 @@ from .limits import FACING_DEGRADATION_TEMPERATURE
 from .model import build_model, driveline_elements
 from .parameters import VehicleSpec
 from .statespace import zero_order_hold
+from .thermal import CELSIUS
 from .units import printable
 
 RAD_S_TO_RPM = 30.0 / np.pi
-CELSIUS = 273.15
 PROFILE_COLOURS = {1: "#1f77b4", 2: "#ff7f0e", 3: "#2ca02c"}
 REFERENCE_STYLE = dict(color="#c0392b", ls="--", lw=1.3)
 
@@ -692,7 +692,7 @@ def cycle_statuses(cycle, subject: str) -> list[ModelStatus]:
     statuses = []
     if cycle.facing_overheated:
         statuses.append(ModelStatus("limits", subject, f"the plate reaches {cycle.history['plate_temp_C'].max():.0f} "
-                                    f"degC, above the {FACING_DEGRADATION_TEMPERATURE - 273.15:.0f} degC at which "
+                                    f"degC, above the {FACING_DEGRADATION_TEMPERATURE - CELSIUS:.0f} degC at which "
                                     "an organic facing degrades"))
     if cycle.life_extrapolated:
         statuses.append(ModelStatus("extrapolated", subject, "its life is extrapolated beyond the life curve"))

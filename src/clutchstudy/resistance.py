@@ -53,7 +53,7 @@ def rolling_resistance_coefficient(speed, surface_coefficient=1.0):
     """Rolling-resistance coefficient of a radial truck tyre (Eq. 18, Gillespie 1992).
 
     f_r = (0.0041 + 0.000041 V) C_h with V in **mph**: that is Gillespie's
-    formula; the paper says m/s (NOTES erratum 7).  ``speed`` is in m/s and is
+    formula; the paper says m/s (erratum 7).  ``speed`` is in m/s and is
     converted here.
     """
     return (0.0041 + 0.000041 * (speed / MPH)) * surface_coefficient
@@ -65,13 +65,13 @@ def grade_angle(grade):
 
 
 def rolling_force(speed, mass, grade, surface_coefficient=1.0):
-    """Rolling resistance f_r m g cos α, N (Eq. 17 with the normal load on a grade, NOTES erratum 9)."""
+    """Rolling resistance f_r m g cos α, N (Eq. 17 with the normal load on a grade, erratum 9)."""
     normal_force = mass * STANDARD_GRAVITY * np.cos(grade_angle(grade))
     return rolling_resistance_coefficient(speed, surface_coefficient) * normal_force
 
 
 def grade_force(mass, grade):
-    """Grade resistance m g sin α, N (NOTES erratum 9)."""
+    """Grade resistance m g sin α, N (erratum 9)."""
     return mass * STANDARD_GRAVITY * np.sin(grade_angle(grade))
 
 
@@ -88,5 +88,5 @@ def resistance_torque(force, dynamic_radius):
 
 
 def reduced_resistance_torque(wheel_torque, gear_ratio, final_drive_ratio):
-    """Resistance torque reduced to the input shaft, T_R / (i_t i_f), N m (NOTES erratum 9)."""
+    """Resistance torque reduced to the input shaft, T_R / (i_t i_f), N m (erratum 9)."""
     return wheel_torque / (gear_ratio * final_drive_ratio)

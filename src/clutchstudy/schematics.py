@@ -6,7 +6,7 @@ shows it once) labelled with that vehicle's values.  Derived numbers (shaft
 stiffnesses, reduced inertias, mean radius, ...) come from ``derived``, a
 mapping with the keys of :data:`DERIVED_KEYS` in SI units; by default
 :func:`derived_values` computes them with the model's own relations.  The
-reduced quantities follow the consistent reduction of NOTES erratum 3:
+reduced quantities follow the consistent reduction of erratum 3:
 angles at the input shaft, θ_D,R = i_t θ_D and θ_W,R = i_t i_f θ_W.
 """
 from __future__ import annotations
@@ -18,6 +18,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Circle, FancyArrowPatch, FancyBboxPatch, Polygon, Rectangle
 
 from .parameters import VehicleSpec
+from .thermal import CELSIUS
 
 #: Keys of ``derived`` (all SI) and what they are.
 DERIVED_KEYS = {
@@ -395,7 +396,7 @@ def engine_free_body(vehicle: VehicleSpec, derived: Mapping | None = None) -> Fi
         ("$T_C$", ["clutch", r"$T_C = \mu\,F\,N\,R_{mean}$"]),
         r"$I_E\,\ddot{\theta}_E = T_E(\dot{\theta}_E) - T_C$",
         [rf"$R_{{mean}}$ = {_q(1e3 * v['R_mean'] if 'R_mean' in v else None, 'mm')}, "
-         rf"N = {c.faces}, $\mu$ = {c.friction_coefficient:.3g} below {c.fade_temperature - 273.15:.0f} °C"])
+         rf"N = {c.faces}, $\mu$ = {c.friction_coefficient:.3g} below {c.fade_temperature - CELSIUS:.0f} °C"])
 
 
 def transmission_free_body(vehicle: VehicleSpec, derived: Mapping | None = None) -> Figure:
@@ -444,7 +445,7 @@ def thermal_network(vehicle: VehicleSpec, derived: Mapping | None = None) -> Fig
     The friction power P enters the pressure plate (fraction f) and the
     flywheel (1 - f); both exchange heat with the housing through the
     conductances R_p and R_fw, the housing with the ambient through R_h
-    (Eqs. 22-24 with the sign of NOTES erratum 5).  Every label comes from
+    (Eqs. 22-24 with the sign of erratum 5).  Every label comes from
     ``vehicle.thermal``; ``derived`` is accepted for a uniform signature.
     """
     t = vehicle.thermal
@@ -488,8 +489,8 @@ def thermal_network(vehicle: VehicleSpec, derived: Mapping | None = None) -> Fig
         xx = ambient[0] + 0.15 * k
         ax.plot([xx, xx], [ambient[1] - half, ambient[1] + half], color="black", lw=1.5)
     _text(ax, ambient[0] + 0.1, ambient[1] - 1.0,
-          f"ambient $T_{{amb}}$\n{vehicle.road.ambient_temperature - 273.15:.0f} °C", size=FONT)
-    _text(ax, _W / 2, 0.35, "initial (Eq. 34): " + ", ".join(f"{T - 273.15:.0f} °C" for T in t.initial_temperatures)
+          f"ambient $T_{{amb}}$\n{vehicle.road.ambient_temperature - CELSIUS:.0f} °C", size=FONT)
+    _text(ax, _W / 2, 0.35, "initial (Eq. 34): " + ", ".join(f"{T - CELSIUS:.0f} °C" for T in t.initial_temperatures)
           + " (plate, flywheel, housing)", size=FONT)
     return fig
 

@@ -1,4 +1,4 @@
-"""Sweeps of a vehicle over a grid of its own values (``clutchstudy sweep``, issue 11).
+"""Sweeps of a vehicle over a grid of its own values (``clutchstudy sweep``).
 
 A sweep varies one or more numeric values of a vehicle file, each over an
 evenly spaced range written with units (``vehicle.mass=10t:60t:101``,
@@ -240,7 +240,7 @@ def status_counts(table: pd.DataFrame) -> dict:
     return {str(k): int(v) for k, v in table["status"].value_counts().items()}
 
 
-#: A sound sweep's floor on the slip time, s, and on the lock speed ratio (issue 11): below them a "launch"
+#: A sound sweep's floor on the slip time, s, and on the lock speed ratio: below them a "launch"
 #: is the spin-up of the input shaft against a clamped clutch, not a truck moving off.
 MINIMUM_SLIP_TIME = 0.3
 #: The floor on the lock speed ratio (see :data:`MINIMUM_SLIP_TIME`).

@@ -16,7 +16,7 @@ from .cycle import run_cycle
 from .driveoff import LaunchError, UnsoundResult, require_sound, simulate_driveoff
 from .life import LifeCurveRangeError
 from .linear import linear_model
-from .paperdata import load_table1
+from .paperdata import deviation_percent, load_table1
 from .parameters import VehicleSpec
 
 FIELDS = ("slip_time_s", "specific_energy_J_per_cm2", "plate_temp_100_C", "housing_temp_100_C", "wear_100_mm3",
@@ -62,12 +62,6 @@ def _profile_values(vehicle, profile):
     return values, note, first.status
 
 
-def _deviation(model, paper):
-    if model is None or paper is None:
-        return None
-    return 100.0 * (model - paper) / paper
-
-
 def compute_table1(vehicle: VehicleSpec) -> dict:
     """Table 1 for ``vehicle``: ``{"vehicle": name, "calibrated_to_paper": bool, "rows": [...]}``.
 
@@ -107,7 +101,7 @@ def compute_table1(vehicle: VehicleSpec) -> dict:
             "name": name,
             "model": model,
             "paper": reported,
-            "deviation_percent": {k: _deviation(model[k], reported[k]) for k in FIELDS},
+            "deviation_percent": {k: deviation_percent(model[k], reported[k]) for k in FIELDS},
             "calibrated": list(targets) if calibrated_vehicle else [],
             "status": status,
             "note": note,

@@ -29,6 +29,9 @@ import numpy as np
 from .parameters import Thermal
 from .statespace import zero_order_hold
 
+#: 0 °C in kelvin: temperatures are K inside the model, °C where people read them.
+CELSIUS = 273.15
+
 #: number of thermal masses (plate, flywheel, housing)
 N_STATES = 3
 

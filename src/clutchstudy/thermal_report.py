@@ -20,9 +20,10 @@ from .calibration import load_report, section42_paper
 from .cycle import CycleError, run_cycle
 from .driveoff import LaunchError
 from .model import build_model
+from .paperdata import deviation_percent
 from .plots import MEASURED_COLOUR, PAPER_COLOUR, _temperature_figure, plot_life_curve
+from .thermal import CELSIUS
 
-CELSIUS = 273.15
 _W_PER_CM2 = 1e4  # W/m^2 per W/cm^2
 _MM3 = 1e-9  # m^3 per mm^3
 _HOUR = 3600.0
@@ -270,11 +271,6 @@ def calibration_targets(vehicle_file, contains="") -> pd.DataFrame | None:
     rows = {name: {"paper": t["paper"], "model_at_calibration": t["model"], "residual_percent": t["residual_percent"]}
             for name, t in report["targets"].items() if contains in name}
     return pd.DataFrame.from_dict(rows, orient="index").rename_axis("target")
-
-
-def deviation_percent(model, paper):
-    """100 (model - paper) / paper."""
-    return 100.0 * (np.asarray(model, dtype=float) - paper) / paper
 
 
 def assess_cycle(cycle, curve, extrapolate=False) -> dict:
