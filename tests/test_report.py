@@ -326,3 +326,17 @@ def test_markdown_table_breaks_long_words_only():
     assert lines[2] == "| .\u200b.\u200b/\u200blife/\u200bcoelho-rabelo-2011.\u200byaml |"
     assert lines[3] == "| 3.43112 |"
     assert lines[2].replace("\u200b", "") == "| ../life/coelho-rabelo-2011.yaml |"
+
+
+def test_limits_print_their_units_as_a_reader_reads_them_and_the_cli_keeps_ascii():
+    from clutchstudy.limits import LIMITS, Limit, limits_table
+
+    limits = {name: Limit(14.2, 10.0, *LIMITS[name]) for name in LIMITS}
+    table = limits_table(limits)
+    units = set(table["unit"])
+    assert {"m/s³", "°C"} <= units and not units & {"m/s^3", "degC"}
+    jerk = limits["jerk"]
+    assert jerk.unit == "m/s^3" and jerk.as_dict()["unit"] == "m/s^3"  # the JSON keeps the file's spelling
+    assert "m/s^3" in jerk.message() and jerk.message().isascii()  # any terminal encoding reads it
+    assert "14.2 m/s³, above 10 m/s³" in jerk.message(typeset=True)
+    assert "°C" in limits["plate_temperature"].message(typeset=True)

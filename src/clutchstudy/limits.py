@@ -68,6 +68,12 @@ class Limit:
     upper: bool = True  #: the value must stay below the limit (else above)
 
     @property
+    def typeset_unit(self) -> str:
+        """The unit as a reader's page prints it (``m/s³``, ``°C``); :attr:`unit` stays the ASCII spelling
+        of the command line and its JSON (``m/s^3``, ``degC``, as a vehicle file writes units)."""
+        return TYPESET_UNITS.get(self.unit, self.unit)
+
+    @property
     def within(self) -> bool:
         return bool(self.value <= self.limit) if self.upper else bool(self.value >= self.limit)
 
@@ -75,13 +81,15 @@ class Limit:
         return {"value": float(self.value), "limit": float(self.limit), "unit": self.unit, "within": self.within,
                 "what": self.what, "against": self.against}
 
-    def message(self) -> str:
+    def message(self, typeset: bool = False) -> str:
         """One line for a warning: the value, the limit it passes and what that limit is.
 
-        E.g. "peak vehicle jerk is 14.2 m/s^3, above 10 m/s^3: a harsh engagement".
+        E.g. "peak vehicle jerk is 14.2 m/s^3, above 10 m/s^3: a harsh engagement" (the command line's
+        ASCII units, readable in any terminal encoding); with ``typeset``, the book's "14.2 m/s³".
         """
         side = "above" if self.upper else "below"
-        unit = f" {self.unit}" if self.unit else ""
+        shown = self.typeset_unit if typeset else self.unit
+        unit = f" {shown}" if shown else ""
         return f"{self.what} is {self.value:.3g}{unit}, {side} {self.limit:.3g}{unit}: {self.against}"
 
 
@@ -98,6 +106,10 @@ LIMITS = {
     "plate_temperature": ("degC", "pressure-plate temperature after the launch",
                           "the temperature at which an organic facing degrades", True),
 }
+
+
+#: The units of :data:`LIMITS` as the book's pages print them (:attr:`Limit.typeset_unit`).
+TYPESET_UNITS = {"m/s^3": "m/s³", "degC": "°C"}
 
 
 def launch_values(vehicle, reduced, summary) -> dict:
@@ -141,8 +153,9 @@ def launch_limits(vehicle, model, summary) -> dict:
 
 
 def limits_table(limits: dict) -> pd.DataFrame:
-    """The limits of a launch as a table a reader can scan: quantity, value, limit, unit, within."""
+    """The limits of a launch as a table a reader can scan: quantity, value, limit, unit (as printed:
+    ``m/s³``, ``°C``), within."""
     rows = [{"quantity": limit.what, "value": round(limit.value, 3), "limit": round(limit.limit, 3),
-             "unit": limit.unit, "within": "yes" if limit.within else "no (exceeded)"}
+             "unit": limit.typeset_unit, "within": "yes" if limit.within else "no (exceeded)"}
             for limit in limits.values()]
     return pd.DataFrame(rows).set_index("quantity")

@@ -672,7 +672,7 @@ def driveoff_statuses(result, subject: str) -> list[ModelStatus]:
     if not result.sound:
         statuses.append(ModelStatus("unsound", subject, f"{result.status.replace('_', ' ')}: {STATUSES[result.status]}"))
     for name in result.limits_exceeded:
-        statuses.append(ModelStatus("limits", subject, result.limits[name].message()))
+        statuses.append(ModelStatus("limits", subject, result.limits[name].message(typeset=True)))
     return statuses
 
 
@@ -691,7 +691,7 @@ def cycle_statuses(cycle, subject: str) -> list[ModelStatus]:
     statuses = []
     if cycle.facing_overheated:
         statuses.append(ModelStatus("limits", subject, f"the plate reaches {cycle.history['plate_temp_C'].max():.0f} "
-                                    f"degC, above the {FACING_DEGRADATION_TEMPERATURE - 273.15:.0f} degC at which "
+                                    f"°C, above the {FACING_DEGRADATION_TEMPERATURE - 273.15:.0f} °C at which "
                                     "an organic facing degrades"))
     if cycle.life_extrapolated:
         statuses.append(ModelStatus("extrapolated", subject, "its life is extrapolated beyond the life curve"))
