@@ -340,3 +340,11 @@ def test_limits_print_their_units_as_a_reader_reads_them_and_the_cli_keeps_ascii
     assert "m/s^3" in jerk.message() and jerk.message().isascii()  # any terminal encoding reads it
     assert "14.2 m/s³, above 10 m/s³" in jerk.message(typeset=True)
     assert "°C" in limits["plate_temperature"].message(typeset=True)
+
+
+def test_concordance_names_a_panel_only_for_a_one_panel_counterpart():
+    from clutchstudy.bookext import book_figures
+
+    figures = book_figures(REPO_ROOT / "book")
+    assert figures[12] == [("fig-driveoff-p1", "")]  # the paper's Fig. 12(a)-(d): the whole four-panel figure
+    assert dict(figures[16]) == {"fig-thermal-16a": "a", "fig-thermal-16b": "b"}

@@ -58,7 +58,9 @@ PROVENANCE_MARKER = "% generated: provenance"
 
 #: A figure of the book and the caption after its label, in a notebook's Markdown.
 _FIGURE = re.compile(r":name: (fig-[\w-]+)\s*\n(?P<caption>.*?)(?:\n```|$)", re.S)
-_COUNTERPART = re.compile(r"[Cc]ounterpart of the paper's Fig\. (\d+)(?:\s*\((\w)\))?")
+#: The paper's figure and panel a caption names: "Fig. 16(a)" one panel; "Fig. 12(a)-(d)" every panel,
+#: which is the whole of the book's figure (its own four panels), so no panel is named.
+_COUNTERPART = re.compile(r"[Cc]ounterpart of the paper's Fig\. (\d+)(?:\s*\((\w)\)(?P<range>\s*[-–]\s*\(\w\))?)?")
 #: The title line of a model-status admonition (clutchstudy.report.status_admonitions).
 _STATUS = re.compile(r":::\{admonition\} ([^\n]+)\n:class: [^\n]*model-status")
 
@@ -90,7 +92,8 @@ def book_figures(book_folder: Path) -> dict[int, list[tuple[str, str]]]:
             for match in _FIGURE.finditer(text):
                 counterpart = _COUNTERPART.search(match["caption"][:200])
                 if counterpart:
-                    found.setdefault(int(counterpart[1]), []).append((match[1], counterpart[2] or ""))
+                    panel = "" if counterpart["range"] else counterpart[2] or ""
+                    found.setdefault(int(counterpart[1]), []).append((match[1], panel))
     return found
 
 
