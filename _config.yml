@@ -88,7 +88,9 @@ sphinx:
     html_css_files:
       - clutchstudy.css
     mathjax_path: mathjax/tex-svg-full.js
-    bibtex_reference_style: author_year
+    # One author-year style everywhere: "Akkurt et al. (2018)", "(Akkurt et al., 2018)"
+    # (registered by clutchstudy.bookext); the bibliography is a list by author, unnumbered.
+    bibtex_reference_style: author_year_round
     bibtex_default_style: plain
     autodoc_member_order: bysource
     autodoc_typehints: description

@@ -31,6 +31,7 @@ the committed notebooks) says that nothing was executed.
 from __future__ import annotations
 
 import datetime
+from dataclasses import dataclass, field
 import hashlib
 import json
 import os
@@ -41,6 +42,9 @@ from pathlib import Path
 from urllib.parse import urlsplit, urlunsplit
 
 import nbformat
+import sphinxcontrib.bibtex.plugin
+from sphinxcontrib.bibtex.style.referencing import BracketStyle
+from sphinxcontrib.bibtex.style.referencing.author_year import AuthorYearReferenceStyle
 
 from .paperdata import load_figures
 
@@ -315,6 +319,29 @@ def describe_images(app, doctree) -> None:
             image["alt"] = text
         if not any(key in image for key in ("scale", "width", "height")):
             image["scale"] = 100
+
+
+def _round_brackets() -> BracketStyle:
+    return BracketStyle(left="(", right=")")
+
+
+@dataclass
+class RoundAuthorYearStyle(AuthorYearReferenceStyle):
+    """Author-year citations in round brackets: "Akkurt et al. (2018)" ({cite:t}), "(Akkurt et al., 2018)" ({cite:p}).
+
+    The book's one citation style (``bibtex_reference_style: author_year_round`` in ``_config.yml``); the
+    bibliography lists the works by author, without numbers (``:list: bullet``).
+    """
+
+    bracket_parenthetical: BracketStyle = field(default_factory=_round_brackets)
+    bracket_textual: BracketStyle = field(default_factory=_round_brackets)
+    bracket_author: BracketStyle = field(default_factory=_round_brackets)
+    bracket_label: BracketStyle = field(default_factory=_round_brackets)
+    bracket_year: BracketStyle = field(default_factory=_round_brackets)
+
+
+sphinxcontrib.bibtex.plugin.register_plugin("sphinxcontrib.bibtex.style.referencing", "author_year_round",
+                                            RoundAuthorYearStyle)
 
 
 def setup(app):
