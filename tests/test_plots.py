@@ -253,3 +253,26 @@ def test_schematics_print_the_values_they_are_given(vehicle):
     assert "cooling 45 W/K" in network and "25 kg" in network and "f = 0.5" in network
     missing = all_text(schematics.transmission_free_body(vehicle, {}))
     assert "? N m/rad" in missing  # an absent derived value is shown as unknown, not invented
+
+
+def test_paper_values_far_off_the_model_do_not_stretch_the_axes(driveoff):
+    """Another truck's book: the paper's 6 s and 400 J/cm² would squash a 2.5 s, ~50 J/cm² launch."""
+    energy_kJ = driveoff["energy_J"].iloc[-1] / 1e3
+    far = {"slip_time_s": 6.0, "specific_energy_J_per_cm2": 400.0, "friction_area_cm2": 1999.6}
+    panels = plots.plot_driveoff(driveoff, paper=far).axes[:4]
+    assert panels[0].get_xlim()[1] < 2.6 and panels[3].get_ylim()[1] == pytest.approx(1.12 * energy_kJ)
+    labels = [a.get_label() for ax in panels for a in paper_artists(ax)]
+    assert len(labels) == 5 and all("beyond the axis" in x or "above the axis" in x for x in labels)
+    # the paper's truck: values near the model's widen the axes to show them, named plainly
+    near = {"slip_time_s": 2.6, "specific_energy_J_per_cm2": 1.2 * energy_kJ * 1e3 / 1999.6,
+            "friction_area_cm2": 1999.6}
+    panels = plots.plot_driveoff(driveoff, paper=near).axes[:4]
+    assert panels[0].get_xlim()[1] > 2.6 and panels[3].get_ylim()[1] > 1.2 * energy_kJ
+    assert not any("axis" in a.get_label() for ax in panels for a in paper_artists(ax))
+
+
+def test_temperature_marks_far_off_the_model_stay_off_the_axis(history):
+    ax = plots.plot_plate_temperature(history, paper_final_C=400.0).axes[0]
+    assert ax.get_ylim()[1] < 250 and "above the axis" in paper_artists(ax)[0].get_label()
+    ax = plots.plot_plate_temperature(history, paper_final_C=139.3).axes[0]
+    assert ax.get_ylim()[0] < 139.3 < ax.get_ylim()[1] and paper_artists(ax)[0].get_label() == "paper 139.3 °C"

@@ -30,6 +30,32 @@ def _figure(nrows=1, ncols=1, figsize=(8.0, 4.5), **kw):
     return fig, axes
 
 
+#: How far beyond the model's own range a reference line (the paper's value, a measurement) may lie and
+#: still widen the axis to show it, as a fraction of that range.  A value further out (another truck's
+#: book, set beside the paper's truck) is left off the axis and its label says so, so that the model's
+#: curve keeps at least four fifths of its panel.
+REFERENCE_SLACK = 0.25
+
+
+def _follow_model(low, high, references, margin=0.05):
+    """Axis limits that follow the model's own range [low, high], widened to the reference values within
+    :data:`REFERENCE_SLACK` of it.
+
+    Returns ``((lower, upper), off)``: the limits with ``margin`` of the shown range on each side, and
+    the set of the reference values they leave out.
+    """
+    span = (high - low) or abs(high) or 1.0
+    shown = [v for v in references if low - REFERENCE_SLACK * span <= v <= high + REFERENCE_SLACK * span]
+    low, high = min([low, *shown]), max([high, *shown])
+    pad = margin * ((high - low) or abs(high) or 1.0)
+    return (low - pad, high + pad), {v for v in references if v not in shown}
+
+
+def _off_axis(label, value, limits):
+    """``label`` with where its line lies when ``limits`` leave it out ("beyond the axis")."""
+    return f"{label}, {'above' if value > limits[1] else 'below'} the axis"
+
+
 def _mark_time(ax, t, label):
     return ax.axvline(t, label=label, **PAPER_STYLE)
 
@@ -91,15 +117,26 @@ def plot_driveoff(df: pd.DataFrame, paper: Mapping | None = None, friction_area_
                    color=MODEL_COLOURS[0], arrowprops=dict(arrowstyle="->", color=MODEL_COLOURS[0]),
                    bbox=dict(fc="white", ec="none", alpha=0.85))
 
+    # The axes follow the model's curves: a paper value far outside them (another truck than the
+    # paper's) stays off the axis, named so in the legend, rather than squash the model's curve.
     slip = paper.get("slip_time_s")
+    xlim, off = _follow_model(float(t[0]), float(t[-1]), [] if slip is None else [slip], margin=0.02)
     if slip is not None:
+        label = f"paper slip time {slip:.2f} s"
+        label = _off_axis(label, slip, xlim).replace("above the axis", "beyond the axis") if off else label
         for ax in (a, b, c, d):
-            _mark_time(ax, slip, f"paper slip time {slip:.2f} s")
+            _mark_time(ax, slip, label)
+    a.set_xlim(*xlim)  # shared by the four panels
     energy = paper.get("specific_energy_J_per_cm2")
+    top = float(np.max(energy_kJ))
     if energy is not None and area:
         paper_kJ = energy * area / 1e3
-        d.axhline(paper_kJ, label=f"paper {energy:g} J/cm²", color=PAPER_COLOUR, ls="-.", lw=1.3)
-        d.set_ylim(0, 1.12 * max(paper_kJ, float(np.max(energy_kJ))))
+        (_, upper), off = _follow_model(0.0, top, [paper_kJ], margin=0.0)
+        label = f"paper {energy:g} J/cm²"
+        d.axhline(paper_kJ, label=_off_axis(label, paper_kJ, (0.0, 1.12 * upper)) if off else label,
+                  color=PAPER_COLOUR, ls="-.", lw=1.3)
+        top = upper
+    d.set_ylim(0, 1.12 * top if top > 0 else 1.0)
 
     for ax in (a, b, c, d):
         ax.grid(alpha=0.3)
@@ -205,9 +242,13 @@ def _temperature_figure(history, columns, marks, title, ylabel="temperature [°C
     t = history["time_s"].to_numpy()
     for (column, label), colour in zip(columns, MODEL_COLOURS):
         ax.plot(t, history[column], label=label, color=colour, lw=1.5)
+    model = history[[column for column, _ in columns]].to_numpy(dtype=float)
+    ylim, off = _follow_model(float(np.nanmin(model)), float(np.nanmax(model)), [value for value, _, _ in marks])
     for value, label, colour in marks:
         ax.axhline(value, color=colour, ls="--", lw=1.2)
-        ax.plot([t[-1]], [value], marker="o", ms=7, color=colour, ls="none", label=label)
+        ax.plot([t[-1]], [value], marker="o", ms=7, color=colour, ls="none", clip_on=True,
+                label=_off_axis(label, value, ylim) if value in off else label)
+    ax.set_ylim(*ylim)  # the model's curves, and the marks near them (:func:`_follow_model`)
     ax.set_xlabel("time [s]")
     ax.set_ylabel(ylabel)
     ax.grid(alpha=0.3)
