@@ -276,3 +276,10 @@ def test_temperature_marks_far_off_the_model_stay_off_the_axis(history):
     assert ax.get_ylim()[1] < 250 and "above the axis" in paper_artists(ax)[0].get_label()
     ax = plots.plot_plate_temperature(history, paper_final_C=139.3).axes[0]
     assert ax.get_ylim()[0] < 139.3 < ax.get_ylim()[1] and paper_artists(ax)[0].get_label() == "paper 139.3 °C"
+
+
+def test_a_vehicle_calibrated_to_the_paper_keeps_the_papers_values_in_view(driveoff):
+    far = {"slip_time_s": 6.0, "specific_energy_J_per_cm2": 400.0, "friction_area_cm2": 1999.6}
+    panels = plots.plot_driveoff(driveoff, paper=far, paper_in_view=True).axes[:4]
+    assert panels[0].get_xlim()[1] > 6.0 and panels[3].get_ylim()[1] > 400.0 * 1999.6 / 1e3
+    assert not any("axis" in a.get_label() for ax in panels for a in paper_artists(ax))

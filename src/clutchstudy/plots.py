@@ -37,15 +37,15 @@ def _figure(nrows=1, ncols=1, figsize=(8.0, 4.5), **kw):
 REFERENCE_SLACK = 0.25
 
 
-def _follow_model(low, high, references, margin=0.05):
+def _follow_model(low, high, references, margin=0.05, slack=REFERENCE_SLACK):
     """Axis limits that follow the model's own range [low, high], widened to the reference values within
-    :data:`REFERENCE_SLACK` of it.
+    ``slack`` (:data:`REFERENCE_SLACK`) of it; ``slack=inf`` widens them to every reference value.
 
     Returns ``((lower, upper), off)``: the limits with ``margin`` of the shown range on each side, and
     the set of the reference values they leave out.
     """
     span = (high - low) or abs(high) or 1.0
-    shown = [v for v in references if low - REFERENCE_SLACK * span <= v <= high + REFERENCE_SLACK * span]
+    shown = [v for v in references if low - slack * span <= v <= high + slack * span]
     low, high = min([low, *shown]), max([high, *shown])
     pad = margin * ((high - low) or abs(high) or 1.0)
     return (low - pad, high + pad), {v for v in references if v not in shown}
@@ -61,7 +61,7 @@ def _mark_time(ax, t, label):
 
 
 def plot_driveoff(df: pd.DataFrame, paper: Mapping | None = None, friction_area_cm2: float | None = None,
-                  title: str | None = None) -> Figure:
+                  title: str | None = None, paper_in_view: bool = False) -> Figure:
     """One drive-off in four panels (Figs. 12-14 a-d; Figs. 19 and 21 as model results).
 
     Parameters
@@ -78,6 +78,10 @@ def plot_driveoff(df: pd.DataFrame, paper: Mapping | None = None, friction_area_
         Total friction area, cm^2, for the J/cm^2 axis of panel d; defaults to
         ``paper["friction_area_cm2"]``.
     title : str, optional
+    paper_in_view : bool, default False
+        Widen the axes to the paper's values however far they lie (a vehicle calibrated to the paper's
+        truck); otherwise they follow the model's curves and show only the paper's values near them
+        (:data:`REFERENCE_SLACK`), naming the others as off the axis in the legend.
 
     Returns
     -------
@@ -120,7 +124,8 @@ def plot_driveoff(df: pd.DataFrame, paper: Mapping | None = None, friction_area_
     # The axes follow the model's curves: a paper value far outside them (another truck than the
     # paper's) stays off the axis, named so in the legend, rather than squash the model's curve.
     slip = paper.get("slip_time_s")
-    xlim, off = _follow_model(float(t[0]), float(t[-1]), [] if slip is None else [slip], margin=0.02)
+    slack = np.inf if paper_in_view else REFERENCE_SLACK
+    xlim, off = _follow_model(float(t[0]), float(t[-1]), [] if slip is None else [slip], margin=0.02, slack=slack)
     if slip is not None:
         label = f"paper slip time {slip:.2f} s"
         label = _off_axis(label, slip, xlim).replace("above the axis", "beyond the axis") if off else label
@@ -131,7 +136,7 @@ def plot_driveoff(df: pd.DataFrame, paper: Mapping | None = None, friction_area_
     top = float(np.max(energy_kJ))
     if energy is not None and area:
         paper_kJ = energy * area / 1e3
-        (_, upper), off = _follow_model(0.0, top, [paper_kJ], margin=0.0)
+        (_, upper), off = _follow_model(0.0, top, [paper_kJ], margin=0.0, slack=slack)
         label = f"paper {energy:g} J/cm²"
         d.axhline(paper_kJ, label=_off_axis(label, paper_kJ, (0.0, 1.12 * upper)) if off else label,
                   color=PAPER_COLOUR, ls="-.", lw=1.3)
@@ -232,7 +237,7 @@ def plot_pedal_regions(time, position, boundaries: Sequence[float], labels: str 
     return fig
 
 
-def _temperature_figure(history, columns, marks, title, ylabel="temperature [°C]"):
+def _temperature_figure(history, columns, marks, title, ylabel="temperature [°C]", in_view=False):
     """Temperatures against time with paper or measured end values marked.
 
     ``columns``: (column, label) pairs of ``history``; ``marks``: (value,
@@ -243,7 +248,8 @@ def _temperature_figure(history, columns, marks, title, ylabel="temperature [°C
     for (column, label), colour in zip(columns, MODEL_COLOURS):
         ax.plot(t, history[column], label=label, color=colour, lw=1.5)
     model = history[[column for column, _ in columns]].to_numpy(dtype=float)
-    ylim, off = _follow_model(float(np.nanmin(model)), float(np.nanmax(model)), [value for value, _, _ in marks])
+    ylim, off = _follow_model(float(np.nanmin(model)), float(np.nanmax(model)), [value for value, _, _ in marks],
+                              slack=np.inf if in_view else REFERENCE_SLACK)
     for value, label, colour in marks:
         ax.axhline(value, color=colour, ls="--", lw=1.2)
         ax.plot([t[-1]], [value], marker="o", ms=7, color=colour, ls="none", clip_on=True,
@@ -259,7 +265,7 @@ def _temperature_figure(history, columns, marks, title, ylabel="temperature [°C
 
 
 def plot_plate_temperature(history: pd.DataFrame, paper_final_C: float | None = None,
-                           title: str | None = None) -> Figure:
+                           title: str | None = None, paper_in_view: bool = False) -> Figure:
     """Pressure-plate temperature over a series of drive-offs (Fig. 16a/b).
 
     Parameters
@@ -269,14 +275,17 @@ def plot_plate_temperature(history: pd.DataFrame, paper_final_C: float | None = 
     paper_final_C : float, optional
         The paper's temperature at the end of the series, degC (139.3 for 60 s,
         169.8 for 15 s cooling).
+    paper_in_view : bool, default False
+        Widen the axis to the paper's value however far it lies (as :func:`plot_driveoff`).
     """
     marks = [] if paper_final_C is None else [(paper_final_C, f"paper {paper_final_C:g} °C", PAPER_COLOUR)]
     return _temperature_figure(history, [("plate_temp_C", "pressure plate (model)")], marks, title,
-                               ylabel="pressure-plate temperature [°C]")
+                               ylabel="pressure-plate temperature [°C]", in_view=paper_in_view)
 
 
 def plot_housing_temperature(history: pd.DataFrame, paper_final_C: float | None = None,
-                             measured_final_C: float | None = None, title: str | None = None) -> Figure:
+                             measured_final_C: float | None = None, title: str | None = None,
+                             paper_in_view: bool = False) -> Figure:
     """Clutch-housing temperature over the 100 drive-offs (Fig. 17).
 
     Parameters
@@ -287,6 +296,8 @@ def plot_housing_temperature(history: pd.DataFrame, paper_final_C: float | None 
         The paper's model value after 100 drive-offs, degC (145.6, profile 2).
     measured_final_C : float, optional
         The vehicle test's value, degC (142.5).
+    paper_in_view : bool, default False
+        Widen the axis to both values however far they lie (as :func:`plot_driveoff`).
     """
     marks = []
     if paper_final_C is not None:
@@ -294,7 +305,7 @@ def plot_housing_temperature(history: pd.DataFrame, paper_final_C: float | None 
     if measured_final_C is not None:
         marks.append((measured_final_C, f"measured {measured_final_C:g} °C", MEASURED_COLOUR))
     return _temperature_figure(history, [("housing_temp_C", "clutch housing (model)")], marks, title,
-                               ylabel="housing temperature [°C]")
+                               ylabel="housing temperature [°C]", in_view=paper_in_view)
 
 
 def plot_life_curve(curve_power_W_per_cm2, curve_life_h, points: Iterable[Mapping] | None = None) -> Figure:
