@@ -348,3 +348,17 @@ def test_concordance_names_a_panel_only_for_a_one_panel_counterpart():
     figures = book_figures(REPO_ROOT / "book")
     assert figures[12] == [("fig-driveoff-p1", "")]  # the paper's Fig. 12(a)-(d): the whole four-panel figure
     assert dict(figures[16]) == {"fig-thermal-16a": "a", "fig-thermal-16b": "b"}
+
+
+def test_errata_set_their_plain_text_math_as_math_in_a_list_a_phone_can_read():
+    assert report.math_markup("such as (theta_T/i_t - theta_D) that") == r"such as $(\theta_{T}/i_{t} - \theta_{D})$ that"
+    assert report.math_markup("labelled theta_D double-dot") == r"labelled $\ddot{\theta}_{D}$"
+    assert report.math_markup("kept as clutchstudy.driveoff.paper_iteration; 15537.9 mm^3 at 150 degC") \
+        == "kept as `clutchstudy.driveoff.paper_iteration`; 15537.9 mm³ at 150 °C"
+    assert report.math_markup("within 0.01 % of it, i.e. the 1 % rule") == "within 0.01 % of it, i.e. the 1 % rule"
+    text = report.errata_markdown()
+    errata = paperdata.load_errata()
+    assert "|" not in text.replace("$|t'", "").replace("| < 1", "")  # a list, not a table
+    assert [int(line.split(".")[0][2:]) for line in text.splitlines() if line.startswith("**")] \
+        == [e["id"] for e in errata]
+    assert text.count("$") % 2 == 0 and "theta" not in text.replace(r"\theta", "")

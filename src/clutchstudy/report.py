@@ -276,6 +276,155 @@ def errata_table() -> pd.DataFrame:
     return pd.DataFrame(rows).set_index("erratum")
 
 
+#: Plain-text math of the errata file (``theta_D,R = i_t theta_D``) as the tokens :func:`math_markup` reads.
+_MATH_TOKEN = re.compile(r"""
+    (?P<code>[\w-]+/[\w/.-]+\.\w+|[a-z]\w{2,}(?:\.[a-z_]\w*)+|[a-z]+_[a-z]+_[a-z_]+)  # paths, dotted and snake_case names
+  | (?P<deriv>d[A-Za-z](?:_[A-Za-z0-9]+)?/dt\b)                                  # dT_h/dt
+  | (?P<ddot>(?:theta|omega)_[A-Za-z0-9]+\ double-dot)                         # theta_D double-dot
+  | (?P<call>(?:sin|cos|tan|atan)\((?:atan\()?[a-z]+\)\)?)                     # cos(atan(grade))
+  | (?P<unit>(?:mm|cm|m)\^[23]\b|degC\b)                                        # mm^3, degC: units, not symbols
+  | (?P<abbreviation>\b(?:i\.e|e\.g)\.)
+  | (?P<ident>(?<![\w'])[A-Za-z]+(?:_[A-Za-z0-9]+(?:,[A-Z][a-z]?)?)?(?:\^[0-9]+)?\*?'?(?![\w]))  # R_mean, Ro^3, theta_D,R, tau*
+  | (?P<number>\d+(?:\.\d+)?(?![\w]))
+  | (?P<op>[=+\-/()|<>^%,])
+  | (?P<space>\ +)
+  | (?P<other>.)
+""", re.X | re.S)
+_GREEK = {"theta", "tau", "pi", "mu", "omega", "alpha", "delta", "rho"}
+_MATH_FUNCTIONS = {"sin": r"\sin", "cos": r"\cos", "tan": r"\tan", "atan": r"\arctan", "max": r"\max", "min": r"\min"}
+_SUPERSCRIPTS = {"2": "²", "3": "³"}
+
+
+def _latex_symbol(token: str) -> str:
+    r"""One plain-text symbol as LaTeX: ``theta_D,R`` -> ``\theta_{D,R}``, ``t_assumed`` -> ``t_{\text{assumed}}``."""
+    prime = "'" if token.endswith("'") else ""
+    token = token.rstrip("'")
+    star = "^*" if token.endswith("*") else ""
+    token = token.rstrip("*")
+    base, _, power = token.partition("^")
+    base, _, sub = base.partition("_")
+    shown = f"\\{base}" if base in _GREEK else base if len(base) == 1 else f"\\mathit{{{base}}}"
+    if sub:
+        shown += f"_{{\\text{{{sub}}}}}" if len(sub) >= 4 and "," not in sub else f"_{{{sub}}}"
+    return shown + (f"^{{{power}}}" if power else "") + star + prime
+
+
+def math_markup(text: str) -> str:
+    """Plain text with math written in ASCII (the errata file's ``theta_T/i_t - theta_D``) as MyST Markdown.
+
+    Runs of symbols, numbers and operators that hold at least one symbol (a name with ``_`` or ``^``, a
+    Greek letter's name, a derivative ``dT/dt``, ``cos(...)``) become inline math ``$...$``; names of the
+    package (dotted, snake_case, paths) become code; ``mm^3`` becomes ``mm³``; the rest stays text.
+    """
+    tokens = [(m.lastgroup, m.group()) for m in _MATH_TOKEN.finditer(text)]
+    symbols = {value.partition("^")[0] for kind, value in tokens if kind == "ident" and "^" in value and "_" not in value}
+
+    def strong(kind, value):
+        if kind in ("deriv", "ddot", "call"):
+            return True
+        if kind != "ident":
+            return False
+        name = value.rstrip("'*")
+        return "_" in name or "^" in name or value.endswith("*") or name in _GREEK or name in symbols
+
+    def weak(kind, value):
+        return kind in ("number", "op", "space") or (kind == "ident" and (len(value.rstrip("'")) == 1
+                                                                          or value in _MATH_FUNCTIONS))
+
+    def latex(kind, value):
+        if kind == "deriv":
+            top, _, _ = value.partition("/")
+            return rf"\mathrm{{d}}{_latex_symbol(top[1:])}/\mathrm{{d}}t"
+        if kind == "ddot":
+            return _ddot(value.split()[0])
+        if kind == "call":
+            inner = re.sub(r"\b(sin|cos|tan|atan)\(", lambda m: _MATH_FUNCTIONS[m[1]] + "(", value)
+            return re.sub(r"\(([a-z]{3,})\)", r"(\\text{\1})", inner)
+        if kind == "ident":
+            return _MATH_FUNCTIONS.get(value) or _latex_symbol(value)
+        if kind == "op":
+            return r"\%" if value == "%" else value
+        return value
+
+    out, k = [], 0
+    while k < len(tokens):
+        kind, value = tokens[k]
+        if strong(kind, value) or weak(kind, value):
+            j = k
+            while j < len(tokens) and (strong(*tokens[j]) or weak(*tokens[j])):
+                j += 1
+            run = tokens[k:j]
+            if any(strong(*t) for t in run):
+                head, tail = _trim_math(run)
+                out += [_text_markup(*t) for t in head]
+                body = run[len(head):len(run) - len(tail)]
+                pieces = []
+                for n, (kind2, value2) in enumerate(body):
+                    if kind2 == "space":
+                        before, after = body[n - 1][0], body[n + 1][0] if n + 1 < len(body) else "op"
+                        pieces.append(r"\," if before not in ("op",) and after not in ("op",) else " ")
+                    else:
+                        pieces.append(latex(kind2, value2))
+                out.append(f"${''.join(pieces)}$")
+                out += [_text_markup(*t) for t in tail]
+            else:
+                out += [_text_markup(*t) for t in run]
+            k = j
+        else:
+            out.append(_text_markup(kind, value))
+            k += 1
+    return "".join(out)
+
+
+def _ddot(symbol: str) -> str:
+    r"""``theta_D`` with two dots over the letter: ``\ddot\theta_{D}``."""
+    base, _, sub = symbol.partition("_")
+    return rf"\ddot{{\{base}}}_{{{sub}}}"
+
+
+def _trim_math(run):
+    """The tokens to leave outside a run of math: spaces, commas and unmatched brackets at its ends."""
+    start, end = 0, len(run)
+    while True:
+        changed = False
+        while start < end and (run[start][0] == "space" or run[start][1] == ","):
+            start, changed = start + 1, True
+        while end > start and (run[end - 1][0] == "space" or run[end - 1][1] == ","):
+            end, changed = end - 1, True
+        body = "".join(v for _, v in run[start:end])
+        if start < end and run[start][1] == "(" and body.count("(") > body.count(")"):
+            start, changed = start + 1, True
+        elif end > start and run[end - 1][1] == ")" and body.count(")") > body.count("("):
+            end, changed = end - 1, True
+        if not changed:
+            return run[:start], run[end:]
+
+
+def _text_markup(kind, value):
+    if kind == "code":
+        return markdown_code(value)
+    if kind == "unit":
+        return "°C" if value == "degC" else value[:-2] + _SUPERSCRIPTS[value[-1]]
+    return _no_html(value)
+
+
+def errata_markdown() -> str:
+    """The paper's errata (``paperdata.load_errata``) as MyST Markdown, one short block per erratum.
+
+    Each erratum is a bold line (number and where) and a list: what the paper prints, the correction,
+    the evidence and what this study does, with the file's plain-text math set as math
+    (:func:`math_markup`); it reads on a phone, where a table of five columns would not.
+    """
+    fields = (("printed", "Printed"), ("correction", "Correction"), ("evidence", "Evidence"),
+              ("resolution", "This study"))
+    blocks = []
+    for e in paperdata.load_errata():
+        lines = [f"**{e['id']}. {math_markup(str(e['where']))}**", ""]
+        lines += [f"- *{label}:* {math_markup(' '.join(str(e[key]).split()))}" for key, label in fields if e.get(key)]
+        blocks.append("\n".join(lines))
+    return "\n\n".join(blocks)
+
+
 # --------------------------------------------------------------------------- calibration report
 
 
