@@ -89,9 +89,10 @@ sphinx:
       - clutchstudy.css
     mathjax_path: mathjax/tex-svg-full.js
     # One author-year style everywhere: "Akkurt et al. (2018)", "(Akkurt et al., 2018)"
-    # (registered by clutchstudy.bookext); the bibliography is a list by author, unnumbered.
+    # (registered by clutchstudy.bookext); the bibliography lists the works by author,
+    # each labelled as it is cited ("Akkurt et al., 2018"), not numbered.
     bibtex_reference_style: author_year_round
-    bibtex_default_style: plain
+    bibtex_default_style: plain_author_year
     autodoc_member_order: bysource
     autodoc_typehints: description
     # Defaults as written in the source (REFERENCE_VEHICLE), not as their value

@@ -42,6 +42,9 @@ from pathlib import Path
 from urllib.parse import urlsplit, urlunsplit
 
 import nbformat
+import pybtex.plugin
+import pybtex.style.formatting.plain
+import pybtex.style.labels
 import sphinxcontrib.bibtex.plugin
 from sphinxcontrib.bibtex.style.referencing import BracketStyle
 from sphinxcontrib.bibtex.style.referencing.author_year import AuthorYearReferenceStyle
@@ -310,9 +313,12 @@ def describe_images(app, doctree) -> None:
             captions = list(figure.findall(nodes.caption)) if figure is not None else []
             if captions:
                 caption = captions[0].deepcopy()
-                # a reference to another figure reads as its label until resolved: say what it is
+                # a reference to another figure reads as its label until resolved: say what it is; a
+                # citation, as its key (its ids belong to the caption shown, not to this copy)
                 for reference in list(caption.findall(addnodes.pending_xref)):
-                    reference.replace_self(nodes.Text("the figure referred to"))
+                    reference["ids"] = []
+                    cited = reference.get("refdomain") == "cite"
+                    reference.replace_self(nodes.Text("the work cited" if cited else "the figure referred to"))
                 text = " ".join(caption.astext().split())
             else:
                 text = f"Figure of the page {page_title}"
@@ -330,7 +336,8 @@ class RoundAuthorYearStyle(AuthorYearReferenceStyle):
     """Author-year citations in round brackets: "Akkurt et al. (2018)" ({cite:t}), "(Akkurt et al., 2018)" ({cite:p}).
 
     The book's one citation style (``bibtex_reference_style: author_year_round`` in ``_config.yml``); the
-    bibliography lists the works by author, without numbers (``:list: bullet``).
+    bibliography lists the works by author, each labelled as it is cited (``bibtex_default_style:
+    plain_author_year``, :class:`PlainAuthorYearStyle`).
     """
 
     bracket_parenthetical: BracketStyle = field(default_factory=_round_brackets)
@@ -342,6 +349,47 @@ class RoundAuthorYearStyle(AuthorYearReferenceStyle):
 
 sphinxcontrib.bibtex.plugin.register_plugin("sphinxcontrib.bibtex.style.referencing", "author_year_round",
                                             RoundAuthorYearStyle)
+
+
+def _author_year_label(entry) -> str:
+    """A bibliography entry's label as its citations read: "Akkurt et al., 2018", "Gillespie, 1992"."""
+    persons = entry.persons.get("author") or entry.persons.get("editor") or []
+    names = [" ".join(person.last_names) for person in persons]
+    if len(names) > 2:
+        who = f"{names[0]} et al."
+    elif names:
+        who = " and ".join(names)
+    else:
+        who = next((entry.fields[key] for key in ("organization", "institution", "publisher") if key in entry.fields),
+                   entry.key)
+    return f"{who}, {entry.fields.get('year', 'n.d.')}".replace("{", "").replace("}", "")
+
+
+class AuthorYearLabels(pybtex.style.labels.BaseLabelStyle):
+    """Bibliography labels in the author-year form of the citations, a letter added where two coincide."""
+
+    def format_labels(self, sorted_entries):
+        labels = [_author_year_label(entry) for entry in sorted_entries]
+        seen: dict[str, int] = {}
+        for label in labels:
+            seen[label] = seen.get(label, 0) + 1
+        count: dict[str, int] = {}
+        for label in labels:
+            if seen[label] > 1:
+                count[label] = count.get(label, 0) + 1
+                yield label + "abcdefghijklmnopqrstuvwxyz"[count[label] - 1]
+            else:
+                yield label
+
+
+class PlainAuthorYearStyle(pybtex.style.formatting.plain.Style):
+    """pybtex's plain entries, sorted by author, labelled in author-year form (``bibtex_default_style``)."""
+
+    default_label_style = "clutchstudy_author_year"
+
+
+pybtex.plugin.register_plugin("pybtex.style.labels", "clutchstudy_author_year", AuthorYearLabels)
+pybtex.plugin.register_plugin("pybtex.style.formatting", "plain_author_year", PlainAuthorYearStyle)
 
 
 def setup(app):

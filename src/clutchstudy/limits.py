@@ -69,7 +69,7 @@ class Limit:
 
     @property
     def typeset_unit(self) -> str:
-        """The unit as a reader's page prints it (``m/s³``, ``°C``); :attr:`unit` stays the ASCII spelling
+        """The unit as a reader's page prints it (``m/s³``, ``°C``); ``unit`` stays the ASCII spelling
         of the command line and its JSON (``m/s^3``, ``degC``, as a vehicle file writes units)."""
         return TYPESET_UNITS.get(self.unit, self.unit)
 
