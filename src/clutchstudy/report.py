@@ -290,6 +290,8 @@ _MATH_TOKEN = re.compile(r"""
   | (?P<space>\ +)
   | (?P<other>.)
 """, re.X | re.S)
+#: Characters of plain-text math after which a formula may be set as two (:func:`math_markup`).
+MATH_CHUNK = 20
 _GREEK = {"theta", "tau", "pi", "mu", "omega", "alpha", "delta", "rho"}
 _MATH_FUNCTIONS = {"sin": r"\sin", "cos": r"\cos", "tan": r"\tan", "atan": r"\arctan", "max": r"\max", "min": r"\min"}
 _SUPERSCRIPTS = {"2": "²", "3": "³"}
@@ -358,14 +360,24 @@ def math_markup(text: str) -> str:
                 head, tail = _trim_math(run)
                 out += [_text_markup(*t) for t in head]
                 body = run[len(head):len(run) - len(tail)]
-                pieces = []
+                # MathJax does not break a formula across lines: a long one is set as several, each
+                # ended after a binary operator or comma, so that a phone's line can wrap between them
+                chunks, pieces, length = [], [], 0
                 for n, (kind2, value2) in enumerate(body):
+                    after = body[n + 1][0] if n + 1 < len(body) else "op"
                     if kind2 == "space":
-                        before, after = body[n - 1][0], body[n + 1][0] if n + 1 < len(body) else "op"
-                        pieces.append(r"\," if before not in ("op",) and after not in ("op",) else " ")
+                        before = body[n - 1][0]
+                        rest = sum(len(v) for _, v in body[n + 1:])
+                        if before == "op" and body[n - 1][1] in "=+-<,/" and min(length, 2 * rest) >= MATH_CHUNK:
+                            chunks.append("".join(pieces))
+                            pieces, length = [], 0
+                            continue
+                        pieces.append(r"\," if before != "op" and after != "op" else " ")
                     else:
                         pieces.append(latex(kind2, value2))
-                out.append(f"${''.join(pieces)}$")
+                    length += len(value2)
+                chunks.append("".join(pieces))
+                out.append(" ".join(f"${chunk}$" for chunk in chunks))
                 out += [_text_markup(*t) for t in tail]
             else:
                 out += [_text_markup(*t) for t in run]
