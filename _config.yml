@@ -88,8 +88,11 @@ sphinx:
     html_css_files:
       - clutchstudy.css
     mathjax_path: mathjax/tex-svg-full.js
-    bibtex_reference_style: author_year
-    bibtex_default_style: plain
+    # One author-year style everywhere: "Akkurt et al. (2018)", "(Akkurt et al., 2018)"
+    # (registered by clutchstudy.bookext); the bibliography lists the works by author,
+    # each labelled as it is cited ("Akkurt et al., 2018"), not numbered.
+    bibtex_reference_style: author_year_round
+    bibtex_default_style: plain_author_year
     autodoc_member_order: bysource
     autodoc_typehints: description
     # Defaults as written in the source (REFERENCE_VEHICLE), not as their value

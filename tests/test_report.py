@@ -327,3 +327,40 @@ def test_markdown_table_breaks_long_words_only():
     assert lines[2] == "| .\u200b.\u200b/\u200blife/\u200bcoelho-rabelo-2011.\u200byaml |"
     assert lines[3] == "| 3.43112 |"
     assert lines[2].replace("\u200b", "") == "| ../life/coelho-rabelo-2011.yaml |"
+
+
+def test_limits_print_their_units_as_a_reader_reads_them_and_the_cli_keeps_ascii():
+    from clutchstudy.limits import LIMITS, Limit, limits_table
+
+    limits = {name: Limit(14.2, 10.0, *LIMITS[name]) for name in LIMITS}
+    table = limits_table(limits)
+    units = set(table["unit"])
+    assert {"m/s³", "°C"} <= units and not units & {"m/s^3", "degC"}
+    jerk = limits["jerk"]
+    assert jerk.unit == "m/s^3" and jerk.as_dict()["unit"] == "m/s^3"  # the JSON keeps the file's spelling
+    assert "m/s^3" in jerk.message() and jerk.message().isascii()  # any terminal encoding reads it
+    assert "14.2 m/s³, above 10 m/s³" in jerk.message(typeset=True)
+    assert "°C" in limits["plate_temperature"].message(typeset=True)
+
+
+def test_concordance_names_a_panel_only_for_a_one_panel_counterpart():
+    from clutchstudy.bookext import book_figures
+
+    figures = book_figures(REPO_ROOT / "book")
+    assert figures[12] == [("fig-driveoff-p1", "")]  # the paper's Fig. 12(a)-(d): the whole four-panel figure
+    assert dict(figures[16]) == {"fig-thermal-16a": "a", "fig-thermal-16b": "b"}
+
+
+def test_errata_set_their_plain_text_math_as_math_in_a_list_a_phone_can_read():
+    assert (report.math_markup("such as (theta_T/i_t - theta_D) that")
+            == r"such as $(\theta_{T}/i_{t} - \theta_{D})$ that")
+    assert report.math_markup("labelled theta_D double-dot") == r"labelled $\ddot{\theta}_{D}$"
+    assert report.math_markup("kept as clutchstudy.driveoff.paper_iteration; 15537.9 mm^3 at 150 degC") \
+        == "kept as `clutchstudy.driveoff.paper_iteration`; 15537.9 mm³ at 150 °C"
+    assert report.math_markup("within 0.01 % of it, i.e. the 1 % rule") == "within 0.01 % of it, i.e. the 1 % rule"
+    text = report.errata_markdown()
+    errata = paperdata.load_errata()
+    assert "|" not in text.replace("$|t'", "").replace("| < 1", "")  # a list, not a table
+    assert [int(line.split(".")[0][2:]) for line in text.splitlines() if line.startswith("**")] \
+        == [e["id"] for e in errata]
+    assert text.count("$") % 2 == 0 and "theta" not in text.replace(r"\theta", "")

@@ -36,11 +36,18 @@ import json
 import os
 import re
 import subprocess
+from dataclasses import dataclass, field
 from importlib import metadata
 from pathlib import Path
 from urllib.parse import urlsplit, urlunsplit
 
 import nbformat
+import pybtex.plugin
+import pybtex.style.formatting.plain
+import pybtex.style.labels
+import sphinxcontrib.bibtex.plugin
+from sphinxcontrib.bibtex.style.referencing import BracketStyle
+from sphinxcontrib.bibtex.style.referencing.author_year import AuthorYearReferenceStyle
 
 from .paperdata import load_figures
 
@@ -58,7 +65,9 @@ PROVENANCE_MARKER = "% generated: provenance"
 
 #: A figure of the book and the caption after its label, in a notebook's Markdown.
 _FIGURE = re.compile(r":name: (fig-[\w-]+)\s*\n(?P<caption>.*?)(?:\n```|$)", re.S)
-_COUNTERPART = re.compile(r"[Cc]ounterpart of the paper's Fig\. (\d+)(?:\s*\((\w)\))?")
+#: The paper's figure and panel a caption names: "Fig. 16(a)" one panel; "Fig. 12(a)-(d)" every panel,
+#: which is the whole of the book's figure (its own four panels), so no panel is named.
+_COUNTERPART = re.compile(r"[Cc]ounterpart of the paper's Fig\. (\d+)(?:\s*\((\w)\)(?P<range>\s*[-–]\s*\(\w\))?)?")
 #: The title line of a model-status admonition (clutchstudy.report.status_admonitions).
 _STATUS = re.compile(r":::\{admonition\} ([^\n]+)\n:class: [^\n]*model-status")
 
@@ -90,7 +99,8 @@ def book_figures(book_folder: Path) -> dict[int, list[tuple[str, str]]]:
             for match in _FIGURE.finditer(text):
                 counterpart = _COUNTERPART.search(match["caption"][:200])
                 if counterpart:
-                    found.setdefault(int(counterpart[1]), []).append((match[1], counterpart[2] or ""))
+                    panel = "" if counterpart["range"] else counterpart[2] or ""
+                    found.setdefault(int(counterpart[1]), []).append((match[1], panel))
     return found
 
 
@@ -303,15 +313,83 @@ def describe_images(app, doctree) -> None:
             captions = list(figure.findall(nodes.caption)) if figure is not None else []
             if captions:
                 caption = captions[0].deepcopy()
-                # a reference to another figure reads as its label until resolved: say what it is
+                # a reference to another figure reads as its label until resolved: say what it is; a
+                # citation, as its key (its ids belong to the caption shown, not to this copy)
                 for reference in list(caption.findall(addnodes.pending_xref)):
-                    reference.replace_self(nodes.Text("the figure referred to"))
+                    reference["ids"] = []
+                    cited = reference.get("refdomain") == "cite"
+                    reference.replace_self(nodes.Text("the work cited" if cited else "the figure referred to"))
                 text = " ".join(caption.astext().split())
             else:
                 text = f"Figure of the page {page_title}"
             image["alt"] = text
         if not any(key in image for key in ("scale", "width", "height")):
             image["scale"] = 100
+
+
+def _round_brackets() -> BracketStyle:
+    return BracketStyle(left="(", right=")")
+
+
+@dataclass
+class RoundAuthorYearStyle(AuthorYearReferenceStyle):
+    """Author-year citations in round brackets: "Akkurt et al. (2018)" ({cite:t}), "(Akkurt et al., 2018)" ({cite:p}).
+
+    The book's one citation style (``bibtex_reference_style: author_year_round`` in ``_config.yml``); the
+    bibliography lists the works by author, each labelled as it is cited (``bibtex_default_style:
+    plain_author_year``, :class:`PlainAuthorYearStyle`).
+    """
+
+    bracket_parenthetical: BracketStyle = field(default_factory=_round_brackets)
+    bracket_textual: BracketStyle = field(default_factory=_round_brackets)
+    bracket_author: BracketStyle = field(default_factory=_round_brackets)
+    bracket_label: BracketStyle = field(default_factory=_round_brackets)
+    bracket_year: BracketStyle = field(default_factory=_round_brackets)
+
+
+sphinxcontrib.bibtex.plugin.register_plugin("sphinxcontrib.bibtex.style.referencing", "author_year_round",
+                                            RoundAuthorYearStyle)
+
+
+def _author_year_label(entry) -> str:
+    """A bibliography entry's label as its citations read: "Akkurt et al., 2018", "Gillespie, 1992"."""
+    persons = entry.persons.get("author") or entry.persons.get("editor") or []
+    names = [" ".join(person.last_names) for person in persons]
+    if len(names) > 2:
+        who = f"{names[0]} et al."
+    elif names:
+        who = " and ".join(names)
+    else:
+        who = next((entry.fields[key] for key in ("organization", "institution", "publisher") if key in entry.fields),
+                   entry.key)
+    return f"{who}, {entry.fields.get('year', 'n.d.')}".replace("{", "").replace("}", "")
+
+
+class AuthorYearLabels(pybtex.style.labels.BaseLabelStyle):
+    """Bibliography labels in the author-year form of the citations, a letter added where two coincide."""
+
+    def format_labels(self, sorted_entries):
+        labels = [_author_year_label(entry) for entry in sorted_entries]
+        seen: dict[str, int] = {}
+        for label in labels:
+            seen[label] = seen.get(label, 0) + 1
+        count: dict[str, int] = {}
+        for label in labels:
+            if seen[label] > 1:
+                count[label] = count.get(label, 0) + 1
+                yield label + "abcdefghijklmnopqrstuvwxyz"[count[label] - 1]
+            else:
+                yield label
+
+
+class PlainAuthorYearStyle(pybtex.style.formatting.plain.Style):
+    """pybtex's plain entries, sorted by author, labelled in author-year form (``bibtex_default_style``)."""
+
+    default_label_style = "clutchstudy_author_year"
+
+
+pybtex.plugin.register_plugin("pybtex.style.labels", "clutchstudy_author_year", AuthorYearLabels)
+pybtex.plugin.register_plugin("pybtex.style.formatting", "plain_author_year", PlainAuthorYearStyle)
 
 
 def setup(app):
