@@ -196,9 +196,9 @@ def lockup_hold_time(red: ReducedDriveline, engine_inertia):
     One period of the slowest torsional mode of the locked driveline (engine
     and input shaft against the vehicle through the drive shafts): by then the
     wind-up that a fast engagement stores has swung back once, so a lock that
-    survives it is not the brief first touch of a light input shaft
-   .  About 1.5 s for the reference truck in first gear.
-    Broadcasts over a ``red`` holding arrays.
+    survives it is not the brief first touch of a light input shaft.  About
+    1.5 s for the reference truck in first gear.  Broadcasts over a ``red``
+    holding arrays.
     """
     A, _ = driveline.reduced_state_matrices(red.input_inertia + engine_inertia, red.final_drive_inertia,
                                             red.vehicle_inertia, red.propeller_stiffness, red.propeller_damping,
