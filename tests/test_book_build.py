@@ -244,3 +244,20 @@ def test_complete_vehicle_build_replaces_the_earlier_output(user_vehicle_book, c
     assert sorted(p.name for p in out.parent.iterdir()) == ["book", vehicle.name]  # no staging, lock or copy left
     for output, content in committed_notebooks.items():
         assert (REPO_ROOT / output).read_bytes() == content, "book/ must not change"
+
+
+def test_the_printed_page_finds_its_figures_and_styles(tmp_path):
+    """The single page Sphinx writes under ``book/`` links its images from the build's root: printed
+    where it lies, the PDF had none of its figures and no style sheet."""
+    from clutchstudy.book import printable_page
+
+    build = tmp_path / "singlehtml"
+    (build / "book").mkdir(parents=True)
+    (build / "_images").mkdir()
+    (build / "_images" / "figure.png").write_bytes(b"png")
+    (build / "index.html").write_text('<meta http-equiv="Refresh" content="0; url=book/intro.html" />\n')
+    (build / "book" / "intro.html").write_text('<img alt="a figure" src="_images/figure.png" />')
+    page = printable_page(build)
+    source = re.search(r'src="([^"]+)"', page.read_text()).group(1)
+    assert (page.parent / source).is_file()
+    assert not (build / "book" / source).is_file()  # where the page Sphinx wrote would have looked

@@ -412,6 +412,29 @@ PDF_NAME = "clutchstudy.pdf"
 CHROMIUM = "/usr/bin/chromium"
 
 
+def printable_page(singlehtml: Path) -> Path:
+    """The single-page build's page, placed where the links it holds resolve.
+
+    Sphinx writes the single page under the root document's name
+    (``book/intro.html``) but with links relative to the build's root
+    (``_images/…``, ``_static/…``); printed from there, every figure and
+    the style sheets are missing.  A copy beside ``index.html`` finds them.
+
+    Raises
+    ------
+    BookBuildError
+        If the build holds no single page.
+    """
+    redirect = singlehtml / "index.html"
+    target = re.search(r'url=([^"\s>]+)', redirect.read_text(encoding="utf-8")) if redirect.is_file() else None
+    source = singlehtml / target.group(1) if target else redirect
+    if not source.is_file():
+        raise BookBuildError(f"the single-page build in {singlehtml} holds no page")
+    page = singlehtml / "whole-book.html"
+    page.write_bytes(source.read_bytes())
+    return page
+
+
 def build_pdf(book_root=REPO_ROOT, html_dir=None) -> Path:
     """Print the whole book into one PDF, offline: a single-page HTML build printed by headless Chromium.
 
@@ -445,9 +468,9 @@ def build_pdf(book_root=REPO_ROOT, html_dir=None) -> Path:
         command = [sys.executable, "-c", "from jupyter_book.cli.main import main; main()", "build", str(book_root),
                    "--all", "--builder", "singlehtml", "--path-output", scratch]
         done = subprocess.run(command, capture_output=True, text=True)
-        page = Path(scratch) / "_build" / "singlehtml" / "index.html"
-        if done.returncode != 0 or not page.is_file():
+        if done.returncode != 0:
             raise BookBuildError(f"single-page build of {book_root} failed: {(done.stderr or done.stdout)[-500:]}")
+        page = printable_page(Path(scratch) / "_build" / "singlehtml")
         target = html_dir / PDF_NAME
         html_dir.mkdir(parents=True, exist_ok=True)
         printed = subprocess.run(
