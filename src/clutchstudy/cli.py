@@ -19,8 +19,8 @@ a compiled kernel (which then fails for good).  Outputs are only ever replaced
 by a rename (:mod:`clutchstudy.outputs`), so until the command begins to
 write one the watch ends the process at once with the promised code and one
 line; from then on it hands the signal to the main thread as an exception,
-which removes the temporary files on its way out.  The book's build has workers of its own
-to stop, and takes the signal in its main thread.
+which removes the temporary files on its way out.  The book's build has
+workers of its own to stop, and takes the signal in its main thread.
 """
 from __future__ import annotations
 
