@@ -77,8 +77,8 @@ driver:
   launch_speed: 1500 rpm
   modulation_end_travel: 0.85 mm
   initial_slip_time: 2.0 s
-  minimum_release_time: 1.5 s
   final_release_time: 0.5 s
+  launch_acceleration: 1.0 m/s^2
 
 thermal:
   plate_mass: 30.9 kg
@@ -156,8 +156,8 @@ sources:
   driver.launch_speed: {status: estimated, note: "on the torque plateau, a little below the reference's calibrated 1607 rpm"}
   driver.modulation_end_travel: {status: estimated, note: "chosen with the cushion curve: an end-of-zone capacity of 1.1 x the peak torque"}
   driver.initial_slip_time: {status: estimated, note: "first guess of the slip-time iteration"}
-  driver.minimum_release_time: {status: estimated, cite: akkurt2018, note: "as the reference: the shortest clutch release a driver makes in first gear"}
   driver.final_release_time: {status: estimated, note: "as the reference: region E, end of the modulation zone to the pedal fully up"}
+  driver.launch_acceleration: {status: sourced, cite: vecto, note: "VECTO's driver acceleration limit for trucks from standstill (Truck.vacc: 1 m/s^2 up to 25 km/h)"}
   thermal: {status: estimated, note: "masses and conductances of geometrically similar parts go with diameter^2 at equal thickness: the reference truck's values x (395/430)^2 = 0.844 (the reference's plate mass and plate conductance are themselves calibrated values)"}
   thermal.plate_mass: {status: estimated, note: "reference 36.60 kg x 0.844"}
   thermal.flywheel_mass: {status: estimated, note: "reference 45 kg x 0.844"}

@@ -11,7 +11,7 @@ engine:
   full_load:
     speed: {unit: rpm, values: [600, 800, 1000, 1400, 1600, 1800, 2000, 2100, 2200]}
     torque: {unit: N*m, values: [1057.8, 1478.9, 1900.0, 1900.0, 1716.7, 1533.2, 1115.6, 907.3, 0.0]}
-  governor_droop: 8.8467 %
+  governor_droop: 7.56563 %
 
 clutch:
   outer_radius: 215 mm
@@ -72,19 +72,19 @@ road:
 
 driver:
   launch_speed: 1606.87 rpm
-  modulation_end_travel: 0.758715 mm
+  modulation_end_travel: 0.834919 mm
   initial_slip_time: 2.0 s
-  minimum_release_time: 1.5 s
   final_release_time: 0.5 s
+  launch_acceleration: 2.0 m/s^2
 
 thermal:
-  plate_mass: 35.765 kg
+  plate_mass: 35.4218 kg
   flywheel_mass: 45 kg
   housing_mass: 30 kg
   plate_specific_heat: 500 J/(kg*K)
   flywheel_specific_heat: 500 J/(kg*K)
   housing_specific_heat: 900 J/(kg*K)
-  plate_conductance: 26.1838 W/K
+  plate_conductance: 26.2954 W/K
   flywheel_conductance: 30 W/K
   housing_conductance: 30 W/K
   plate_heat_fraction: 0.5
@@ -148,8 +148,8 @@ sources:
   driver.launch_speed: {status: calibrated, note: "fitted by clutchstudy calibrate (report reference-truck.calibration.yaml)"}
   driver.modulation_end_travel: {status: calibrated, note: "fitted by clutchstudy calibrate (report reference-truck.calibration.yaml)"}
   driver.initial_slip_time: {status: estimated, note: "first guess of the slip-time iteration"}
-  driver.minimum_release_time: {status: estimated, cite: akkurt2018, note: "the shortest clutch release a driver makes in first gear; the paper's measured launches slip 2.3-3.5 s"}
   driver.final_release_time: {status: estimated, note: "region E: end of the modulation zone to the pedal fully up"}
+  driver.launch_acceleration: {status: estimated, cite: vecto, note: "the paper's test driver: its launches need the slipping clutch to carry the engine's peak torque (1900 N*m, a quasi-static 1.85 m/s^2 at the calibrated mass on 12 %), so the hold is the engine's and 2 m/s^2 lies above it; with VECTO's generic truck driver (1 m/s^2 from standstill) profile 1 slips 3.49 s against the paper's 2.10 s"}
   thermal.plate_mass: {status: calibrated, note: "fitted by clutchstudy calibrate (report reference-truck.calibration.yaml)"}
   thermal.flywheel_mass: {status: estimated, note: "estimate"}
   thermal.housing_mass: {status: estimated, note: "estimate: aluminium bell housing"}

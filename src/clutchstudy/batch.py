@@ -31,9 +31,18 @@ import numpy as np
 import pandas as pd
 from numba import njit, prange
 
-from . import NUMBA_CACHE, clutch, life, limits, pedal, thermal
+from . import NUMBA_CACHE, clutch, launch, life, limits, pedal, thermal
 from .cycle import assess_wear, drive_off_place, overlong_reason, unsound_reason
-from .driveoff import FIXED_POINT_TOLERANCE, SOUND_STATUSES, STATUSES, ReleaseSearch, _launch_error, simulate_driveoff
+from .driveoff import (
+    FIXED_POINT_TOLERANCE,
+    SHORTEST_ZONE,
+    SOUND_STATUSES,
+    STATUSES,
+    ReleaseSearch,
+    _launch_error,
+    launch_status,
+    simulate_driveoff,
+)
 from .integrator import COLUMNS, OUT, STALLED, SUMMARY, SYNCHRONISED, TIMED_OUT, integrate_driveoff
 from .model import DEFAULT_STEP, ModelStack, build_model_stack, kernel_inputs, step_inputs
 from .parameters import VehicleSpec
@@ -85,14 +94,18 @@ SEED_ROUNDS = 3
 #: the calculated slip time grows with the assumed one, but more slowly.
 TRUSTED_SLOPE = (-1.5, -0.02)
 
+#: Failure code of a member whose launch static physics forbids (beside the integrator's STALLED, TIMED_OUT).
+REFUSED = 3
+
 #: Chunks of members per thread: more chunks balance members of unequal length.
 CHUNKS_PER_THREAD = 4
 
 #: The batch's statuses: the drive-off's (:data:`clutchstudy.driveoff.STATUSES`) and the launch that fails.
 BATCH_STATUSES = {
     **STATUSES,
-    "cannot_launch": "the truck cannot launch: the engine stalls at every zone tried, or the clutch never "
-                     "synchronises even at the full clamp load (the member's ``error`` says which)",
+    "cannot_launch": "the truck cannot launch: the road load at rest exceeds the adhesion or the engine, the "
+                     "engine stalls at every zone tried, or the clutch never synchronises even at the full clamp "
+                     "load (the member's ``error`` says which)",
 }
 
 #: The physical limits as result columns: column -> name in :func:`clutchstudy.limits.launch_limits`.
@@ -162,9 +175,10 @@ class _Outcome:
     failure_zone: np.ndarray  #: the zone of that failing run, s
     failure_time: np.ndarray  #: when that run ended, s
     slope: np.ndarray  #: d(residual)/d(zone) of the last two runs (NaN where unknown)
+    limit_values: dict = None  #: the launch's limits, name -> (value, limit) arrays (:func:`_classify`)
 
 
-def _search(runs, first, minimum, tolerance, seed=None, slope=None, secant_bracketing=False):
+def _search(runs, first, minimum, tolerance, refused, seed=None, slope=None, secant_bracketing=False):
     """The driver's zone of every member, all members searching together (:class:`ReleaseSearch`).
 
     As :func:`clutchstudy.driveoff.driver_zone` does for one: a run that
@@ -173,11 +187,13 @@ def _search(runs, first, minimum, tolerance, seed=None, slope=None, secant_brack
     where none), the members seeded start there with the bracket of
     :func:`_seeded_search`; with ``secant_bracketing``, members still
     looking for a bracket step by the secant of their last two runs
-    (:func:`_secant_step`).
+    (:func:`_secant_step`).  Members ``refused`` (static physics forbids
+    their launch) are not integrated.
     """
     n = first.size
     search = ReleaseSearch(first if seed is None else np.where(np.isfinite(seed), seed, first), minimum,
                            tolerance=tolerance)
+    search.status[refused] = "cannot_launch"
     seeded = np.zeros(n, dtype=bool) if seed is None else np.isfinite(seed)
     last = np.full((n, len(SUMMARY)), np.nan)  # each member's latest run
     last_status = np.full(n, -1, dtype=np.int64)
@@ -220,11 +236,11 @@ def _search(runs, first, minimum, tolerance, seed=None, slope=None, secant_brack
     final[latest], final_status[latest] = last[latest], last_status[latest]
     lo = ~latest & (search.lo == result_zone)
     final[lo], final_status[lo] = at_lo[lo], at_lo_status[lo]
-    again = np.flatnonzero(~timed_out & (final_status < 0))
+    again = np.flatnonzero(~timed_out & ~refused & (final_status < 0))
     if again.size:
         final_status[again], final[again] = runs.integrate(again, result_zone[again])
         iterations[again] += 1
-    failure = np.where(timed_out, TIMED_OUT, np.where(final_status == STALLED, STALLED, -1))
+    failure = np.where(refused, REFUSED, np.where(timed_out, TIMED_OUT, np.where(final_status == STALLED, STALLED, -1)))
     failed = failure >= 0
     failure_zone = np.where(timed_out, search.zone, result_zone)
     failure_time = np.where(timed_out, last[:, OUT["end_time_s"]], final[:, OUT["end_time_s"]])
@@ -377,27 +393,42 @@ def _solve(numerics, profiles, temperatures, first, zones, threads, presolve):
     """
     stack = numerics.stack
     n = len(stack)
-    minimum = np.array([v.driver.minimum_release_time for v in stack.vehicles])
+    minimum = np.maximum([v.driver.minimum_release_time for v in stack.vehicles], SHORTEST_ZONE)
+    refused = launch.refused(stack.launch)
     coarse_runs = np.zeros(n, dtype=np.int64)
     with _threads(threads) as count:
         chunks = count * CHUNKS_PER_THREAD
         fine = _Runs(numerics.fine, profiles, temperatures, chunks)
         if zones is not None:
-            return _imposed(fine, zones), coarse_runs
+            return _classify(stack, _imposed(fine, zones, refused)), coarse_runs
         seed, slope = None, None
         if presolve:
             coarse = _search(_Runs(numerics.coarse(PRESOLVE_FACTOR), profiles, temperatures, chunks), first,
-                             minimum, PRESOLVE_TOLERANCE, secant_bracketing=True)
+                             minimum, PRESOLVE_TOLERANCE, refused, secant_bracketing=True)
             coarse_runs = coarse.iterations
             seed = np.where(np.isin(coarse.status, SOUND_STATUSES), coarse.zone, np.nan)
             slope = coarse.slope
-        return _search(fine, first, minimum, FIXED_POINT_TOLERANCE, seed, slope), coarse_runs
+        outcome = _search(fine, first, minimum, FIXED_POINT_TOLERANCE, refused, seed, slope)
+        return _classify(stack, outcome), coarse_runs
 
 
-def _imposed(runs, zones):
-    """One run per member with its zone imposed (the ``imposed_zone`` status)."""
+def _classify(stack, outcome):
+    """``outcome`` with each member's status from its search and its physics (:func:`launch_status`)."""
+    s = outcome.summary
+    values = _launch_values(stack, s)
+    outcome.status = launch_status(outcome.status, s[:, OUT["hold_time_s"]], stack.launch.deciding, values,
+                                   s[:, OUT["lock_wheel_speed_rad_s"]] / s[:, OUT["lock_engine_speed_rad_s"]])
+    outcome.limit_values = values
+    return outcome
+
+
+def _imposed(runs, zones, refused):
+    """One run per member with its zone imposed (the ``imposed_zone`` status); ``refused`` members not run."""
     n = zones.size
-    status, summary = runs.integrate(np.arange(n), zones)
+    status = np.full(n, REFUSED, dtype=np.int64)
+    summary = np.full((n, len(SUMMARY)), np.nan)
+    members = np.flatnonzero(~refused)
+    status[members], summary[members] = runs.integrate(members, zones[members])
     failure = np.where(status == SYNCHRONISED, -1, status)
     failed = failure >= 0
     failure_time = summary[:, OUT["end_time_s"]].copy()
@@ -409,20 +440,25 @@ def _imposed(runs, zones):
 
 def _failure_text(stack, profiles, outcome, i):
     """The single drive-off's own "cannot launch" message for member ``i``."""
+    if outcome.failure[i] == REFUSED:
+        return launch.static_refusal(stack.model(i).launch, stack.vehicles[i].driveline.gear_ratio)
     return str(_launch_error(stack.model(i), int(outcome.failure[i]), int(profiles[i]),
                              float(outcome.failure_zone[i]), float(outcome.failure_time[i])))
 
 
-def _limit_columns(stack, summaries):
-    """Every member's physical limits (:func:`clutchstudy.limits.launch_values`): the result columns and,
-    per member, the names of the limits it exceeds ("" for none; a launch that fails has none)."""
-    n = len(stack)
+def _launch_values(stack, summaries):
+    """Every member's physical limits (:func:`clutchstudy.limits.launch_values`), name -> (value, limit)."""
     stacked = stack.parameters
     if stacked is not None:
-        values = limits.launch_values(stacked, stack.reduced, summaries.T)
-    else:  # members that differ in a table or a name: one at a time
-        each = [limits.launch_values(v, stack.model(i).reduced, summaries[i]) for i, v in enumerate(stack.vehicles)]
-        values = {name: tuple(np.array([e[name][k] for e in each]) for k in (0, 1)) for name in limits.LIMITS}
+        return limits.launch_values(stacked, stack.reduced, summaries.T)
+    # Members that differ in a table or a name: one at a time.
+    each = [limits.launch_values(v, stack.model(i).reduced, summaries[i]) for i, v in enumerate(stack.vehicles)]
+    return {name: tuple(np.array([e[name][k] for e in each]) for k in (0, 1)) for name in limits.LIMITS}
+
+
+def _limit_columns(values, n):
+    """The limits as result columns and, per member, the names of the limits it exceeds ("" for none;
+    a launch that fails has none)."""
     exceeded = [[] for _ in range(n)]
     for name, (value, limit) in values.items():
         value, limit = np.broadcast_to(value, n), np.broadcast_to(limit, n)
@@ -521,7 +557,7 @@ def batch_driveoffs(vehicles, profiles, temperatures=None, zone_durations=None, 
 def _table(stack, profiles, outcome, coarse_runs):
     """The result table of :func:`batch_driveoffs`."""
     s = outcome.summary
-    columns, exceeded = _limit_columns(stack, s)
+    columns, exceeded = _limit_columns(outcome.limit_values, len(stack))
     error = np.array([""] * len(stack), dtype=object)
     for i in np.flatnonzero(outcome.failure >= 0):
         error[i] = _failure_text(stack, profiles, outcome, i)

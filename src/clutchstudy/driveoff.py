@@ -15,9 +15,16 @@ The driver's release time is ``max(τ_min, τ*)``:
   s(τ) is continuous that is the fixed point s(τ*) = τ*, the paper's "the
   release spans the slip"; where it jumps (a lock that holds for one zone
   and breaks for the next) it is the jump.
-- τ_min (``driver.minimum_release_time``) is the shortest release a driver
-  makes: a light truck whose clutch would lock within a fraction of a second
-  of a fully clamped clutch is released over τ_min and locks inside it.
+- τ_min (``driver.minimum_release_time``) is an optional override, none by
+  default.  What keeps a launch from grabbing is the driver's torque hold
+  (:mod:`clutchstudy.launch`): while the clutch slips it carries at most the
+  torque of the driver's launch acceleration, of the driven axles' adhesion
+  and of what the engine sustains above idle.  The hold makes even a very
+  short zone slip for as long as that torque needs, so a fixed point exists.
+
+The status says what decided the launch (:data:`STATUSES`): the fixed point,
+the constraint of the hold where it bound, or the physical check a launch
+fails where it is one no truck makes (:func:`launch_status`).
 
 :class:`ReleaseSearch` finds it for a whole batch at once (bracketing from
 the first guess, then the Illinois variant of false position, robust to
@@ -30,7 +37,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
-from . import clutch, limits, pedal
+from . import clutch, launch, limits, pedal
 from .integrator import COL, COLUMNS, OUT, STALLED, SUMMARY, SYNCHRONISED, integrate_driveoff
 from .model import MAX_DRIVEOFF_TIME, DriveOffModel, build_model
 from .parameters import VehicleSpec
@@ -51,11 +58,21 @@ MAX_ITERATIONS = 60
 #: (the plate temperature against what the facing survives).
 MAX_ZONE = 30.0
 
-#: What a drive-off result is (``DriveOffResult.status``), the closed set.
-STATUSES = {
-    "fixed_point": "the modulation zone equals the slip time it produces (Eq. 4's fixed point)",
-    "release_limited": "the clutch locks within the driver's shortest release (driver.minimum_release_time), "
-                       "so the zone is that release and the slip is shorter",
+#: Shortest modulation zone the search tries, s: a numerical floor far below any pedal movement.  The
+#: driver's hold keeps the slip time of a very short zone above it (the hold's own constant-torque launch).
+SHORTEST_ZONE = 0.05
+
+#: Smallest vehicle speed at the lasting lock, over the speed the engine's implies through the gears, of
+#: a launch that moves the truck: below it the clutch "locked" against wound-up shafts with the truck
+#: (nearly) standing, and the launch is still to come.
+MINIMUM_LOCK_SPEED_RATIO = 0.9
+
+#: What the zone search found (the first part of a drive-off's status).
+SEARCH_STATUSES = {
+    "fixed_point": "the modulation zone equals the slip time it produces (Eq. 4's fixed point): the release "
+                   "spans the slip, and the driver's torque hold did not bind",
+    "release_limited": "the clutch locks within the driver's shortest release (driver.minimum_release_time, "
+                       "an override), so the zone is that release and the slip is shorter",
     "lock_boundary": "the slip time jumps across the zone: the lasting lock holds for this zone and breaks "
                      "for a slightly shorter one; the zone is the longest that has not locked before it ends",
     "imposed_zone": "the modulation zone was imposed (not solved for)",
@@ -63,8 +80,75 @@ STATUSES = {
                       "ends: the driver's zone is undefined",
     "not_converged": "the zone search did not settle within its iteration limit",
 }
-#: Statuses whose numbers are a sound answer of the model.
-SOUND_STATUSES = ("fixed_point", "release_limited", "lock_boundary", "imposed_zone")
+#: A fixed point at which the driver's hold bound, named for the constraint that decided the hold
+#: (:data:`clutchstudy.launch.HOLD_CONSTRAINTS`).
+HOLD_STATUSES = {
+    "acceleration_limited": "the release spans the slip, and the driver held the slipping clutch at the torque "
+                            "of the largest launch acceleration they accept (driver.launch_acceleration)",
+    "adhesion_limited": "the release spans the slip, and the driver held the slipping clutch at the torque the "
+                        "driven axles' adhesion transmits (road.adhesion_coefficient)",
+    "engine_limited": "the release spans the slip, and the driver held the slipping clutch at the most the "
+                      "engine sustains above its idle speed",
+}
+#: A launch the model computed but no truck makes, named for the physical check it fails (in this order).
+PHYSICAL_STATUSES = {
+    "standstill_lock": f"the clutch locked with the truck (nearly) standing: the vehicle speed at the lock is "
+                       f"below {MINIMUM_LOCK_SPEED_RATIO:g} of the speed the engine's implies (lock_speed_ratio)",
+    "wheel_spin": "the peak tractive force exceeds the driven axles' adhesion: the wheels spin",
+    "shaft_overload": "the peak drive-shaft shear stress exceeds its allowable (driveline.allowable_shear_stress)",
+    "engine_below_idle": "the engine speed falls below its idle speed",
+}
+#: The physical check behind each of :data:`PHYSICAL_STATUSES` but the first: the limit of
+#: :data:`clutchstudy.limits.LIMITS` it reads.
+PHYSICAL_LIMITS = {"wheel_spin": "traction_over_adhesion", "shaft_overload": "drive_shaft_shear_stress",
+                   "engine_below_idle": "minimum_engine_speed"}
+
+#: What a drive-off result is (``DriveOffResult.status``), the closed set.
+STATUSES = {**SEARCH_STATUSES, **HOLD_STATUSES, **PHYSICAL_STATUSES}
+#: Statuses whose numbers are a sound answer of the model: a launch a truck makes.
+SOUND_STATUSES = ("fixed_point", "release_limited", "lock_boundary", "imposed_zone", *HOLD_STATUSES)
+
+
+def launch_status(search_status, hold_time, deciding, limit_values, lock_speed_ratio):
+    """What a launch is, from its zone search and its physics (arrays for many, or one of each).
+
+    Parameters
+    ----------
+    search_status : str or array of str
+        :data:`SEARCH_STATUSES` (the batch's ``cannot_launch`` passes through).
+    hold_time : float or array
+        How long the driver's hold bound while the clutch slipped, s (the kernel's ``hold_time_s``).
+    deciding : str or array of str
+        The constraint of :data:`clutchstudy.launch.HOLD_CONSTRAINTS` that decides the hold.
+    limit_values : dict
+        name -> (value, limit), :func:`clutchstudy.limits.launch_values`.
+    lock_speed_ratio : float or array
+
+    Returns
+    -------
+    str or array of str
+        The first physical check failed (:data:`PHYSICAL_STATUSES`); else a fixed point at which the hold
+        bound is named for its constraint (:data:`HOLD_STATUSES`); else the search's status.
+    """
+    scalar = np.ndim(search_status) == 0
+    status = np.array(np.atleast_1d(search_status), dtype=object)
+    hold_time, deciding, lock_ratio = (np.broadcast_to(np.asarray(a, dtype=t), status.shape)
+                                       for a, t in ((hold_time, float), (deciding, object),
+                                                    (lock_speed_ratio, float)))
+    held = (status == "fixed_point") & (hold_time > 0.0)
+    status[held] = np.array([f"{name}_limited" for name in deciding[held]], dtype=object)
+    computed = np.isin(status, SOUND_STATUSES)
+    failed = {"standstill_lock": ~(lock_ratio >= MINIMUM_LOCK_SPEED_RATIO)}
+    for name, limit in PHYSICAL_LIMITS.items():
+        value, bound = (np.broadcast_to(np.asarray(a, dtype=float), status.shape) for a in limit_values[limit])
+        with np.errstate(invalid="ignore"):
+            failed[name] = value > bound if limits.LIMITS[limit][3] else value < bound
+    undecided = computed.copy()
+    for name in PHYSICAL_STATUSES:
+        hit = undecided & failed[name]
+        status[hit] = name
+        undecided &= ~hit
+    return str(status[0]) if scalar else status
 
 
 def fixed_point_settled(residual, slip, gradient, tolerance=FIXED_POINT_TOLERANCE):
@@ -85,7 +169,7 @@ class LaunchError(RuntimeError):
 
     def __init__(self, reason: str, kind: str):
         super().__init__(reason)
-        self.kind = kind  #: "stall" or "no-synchronisation"
+        self.kind = kind  #: "static" (the road load at rest forbids it), "stall" or "no-synchronisation"
 
 
 class UnsoundResult(RuntimeError):
@@ -420,7 +504,8 @@ def driver_zone(model: DriveOffModel, profile: int, temperatures=None, initial_g
     d = model.vehicle.driver
     guess = d.initial_slip_time if initial_guess is None else initial_guess
     status, zone, _, trace = search_zone(lambda z: simulate(model, profile, z, temperatures, every_step=False),
-                                         lambda r: r.slip_time, guess, d.minimum_release_time, tolerance)
+                                         lambda r: r.slip_time, guess, max(d.minimum_release_time, SHORTEST_ZONE),
+                                         tolerance)
     # The search keeps no time series; the run at the zone found is repeated with one (the same numbers).
     return simulate(model, profile, zone, temperatures), status, trace
 
@@ -454,6 +539,9 @@ def simulate_driveoff(vehicle: VehicleSpec, profile: int, plate_temperature=None
     """
     pedal.check_profile(profile)
     model = build_model(vehicle) if model is None else model
+    refusal = launch.static_refusal(model.launch, vehicle.driveline.gear_ratio)
+    if refusal:
+        raise LaunchError(refusal, kind="static")
     temperatures = np.array(vehicle.thermal.initial_temperatures if temperatures is None else temperatures, dtype=float)
     if plate_temperature is not None:
         temperatures[0] = plate_temperature
@@ -462,6 +550,10 @@ def simulate_driveoff(vehicle: VehicleSpec, profile: int, plate_temperature=None
         status, trace = "imposed_zone", [(zone_duration, run.slip_time)]
     else:
         run, status, trace = driver_zone(model, profile, temperatures, initial_guess)
+    values = limits.launch_values(vehicle, model.reduced, run.summary)
+    s = run.summary
+    status = launch_status(status, s[OUT["hold_time_s"]], model.launch.deciding, values,
+                           s[OUT["lock_wheel_speed_rad_s"]] / s[OUT["lock_engine_speed_rad_s"]])
     return DriveOffResult(vehicle=vehicle, profile=profile, slip_time=run.slip_time, energy=run.energy,
                           friction_area=model.friction_area, iterations=len(trace), status=status,
                           simulation=run, iteration_history=trace,

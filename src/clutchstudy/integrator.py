@@ -12,7 +12,11 @@ The driver (Fig. 5): the engine runs at the launch speed, held there by its
 all-speed governor, when the clutch starts to carry load (region C).  The
 pedal rises through the modulation zone (regions C-D) along its profile; then
 it comes fully up (region E), the clamp force rising linearly from the
-end-of-zone force to the full clamp load over the final-release time.
+end-of-zone force to the full clamp load over the final-release time.  Until
+engine and gearbox first turn together the driver lets the slipping clutch
+carry at most the launch's torque hold (:mod:`clutchstudy.launch`), whatever
+the schedule's clamp force; from the first lock on the pedal follows its
+schedule.
 
 Synchronisation is a lock-up that *holds*: the clutch locks when the slip
 speed crosses zero and the torque needed to keep engine and input shaft
@@ -53,13 +57,14 @@ SUMMARY = (
     "slip_time_s", "lock_time_s", "energy_J", "end_time_s", "peak_drive_shaft_torque_Nm",
     "peak_wheel_jerk_rad_s3", "min_engine_speed_rad_s", "max_engine_speed_rad_s",
     "lock_engine_speed_rad_s", "lock_wheel_speed_rad_s", "end_plate_temp_K", "end_flywheel_temp_K",
-    "end_housing_temp_K",
+    "end_housing_temp_K", "hold_time_s",
 )
 #: Index of each :data:`SUMMARY` entry in a run's summary array.
 OUT = {name: i for i, name in enumerate(SUMMARY)}
 # The same indices as plain integers, which the compiled code can read.
 (_SLIP, _LOCK, _ENERGY, _END, _PEAK_TORQUE, _PEAK_JERK, _MIN_SPEED, _MAX_SPEED, _LOCK_ENGINE, _LOCK_WHEEL,
  _END_TEMPS) = range(11)
+_HOLD_TIME = OUT["hold_time_s"]
 
 #: Time constant of the low-pass filter on the vehicle's acceleration whose
 #: derivative is reported as the jerk, s.  Ride-comfort work filters jerk
@@ -89,6 +94,7 @@ class KernelInputs(NamedTuple):
     modulation_end_travel: np.ndarray  #: m
     clamp_load: np.ndarray  #: full clamp load, pedal fully up, N
     final_release_time: np.ndarray  #: region E, s
+    torque_hold: np.ndarray  #: the most the driver lets the slipping clutch carry before it first locks, N m
     engine_inertia: np.ndarray  #: kg m²
     wot_speed: np.ndarray  #: (n, w), rad/s
     wot_torque: np.ndarray  #: (n, w), N m
@@ -243,6 +249,7 @@ def integrate_driveoff(p, i, profile, zone_duration, temps0, history, summary, e
     wot_speed, wot_torque, wot_points = p.wot_speed[i], p.wot_torque[i], p.wot_points[i]
     cushion_travel, cushion_force, cushion_points = p.cushion_travel[i], p.cushion_force[i], p.cushion_points[i]
     end_travel, clamp_load, release_time = p.modulation_end_travel[i], p.clamp_load[i], p.final_release_time[i]
+    torque_hold = p.torque_hold[i]
     end_force = _interp(end_travel, cushion_travel, cushion_force, cushion_points)
     mu_nominal, fade_temperature, fade_rate, mu_minimum = p.mu_nominal[i], p.fade_temperature[i], p.fade_rate[i], \
         p.mu_minimum[i]
@@ -258,6 +265,8 @@ def integrate_driveoff(p, i, profile, zone_duration, temps0, history, summary, e
     temps_new = np.zeros(3)
     w_e = set_speed
     locked = False
+    ever_locked = False  # the driver holds the clutch torque until engine and gearbox first turn together
+    hold_time = 0.0
     held = True
     lock_time = -1.0
     slip_at_lock = np.nan
@@ -313,7 +322,11 @@ def integrate_driveoff(p, i, profile, zone_duration, temps0, history, summary, e
                 locked_steps += 1
         else:
             slip_old = w_e - x[0]
-            t_clutch = capacity if slip_old >= 0.0 else -capacity
+            carried = capacity
+            if not ever_locked and capacity > torque_hold:
+                carried = torque_hold
+                hold_time += dt
+            t_clutch = carried if slip_old >= 0.0 else -carried
             a1 = (t_engine - t_clutch) / engine_inertia
             a2 = ((engine_torque(w_e + dt * a1, set_speed, gain, wot_speed, wot_torque, wot_points) - t_clutch)
                   / engine_inertia)
@@ -331,6 +344,7 @@ def integrate_driveoff(p, i, profile, zone_duration, temps0, history, summary, e
                           + engine_inertia * torque_prop) / inertia_sum
                 if abs(needed) <= capacity:
                     locked = True
+                    ever_locked = True
                     locked_steps = 0
                     slipped = frac * dt
                     lock_time = t + slipped
@@ -402,4 +416,5 @@ def integrate_driveoff(p, i, profile, zone_duration, temps0, history, summary, e
     summary[_LOCK_WHEEL] = lock_wheel_speed
     for r in range(3):
         summary[_END_TEMPS + r] = temps[r]
+    summary[_HOLD_TIME] = hold_time
     return status, row + 1

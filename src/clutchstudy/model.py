@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import clutch, driveline, engine, resistance, thermal
+from . import clutch, driveline, engine, launch, resistance, thermal
 from .integrator import KernelInputs
 from .parameters import VehicleSpec, stack_parameters
 from .statespace import repeated_step, zero_order_hold
@@ -158,6 +158,11 @@ class DriveOffModel:
     lockup_hold_time: float  #: s, see :func:`lockup_hold_time`
 
     @functools.cached_property
+    def launch(self) -> launch.LaunchTorques:
+        """The torques the driver's hold is the least of (:func:`clutchstudy.launch.launch_torques`)."""
+        return launch.launch_torques(self.vehicle, self.reduced, self.resistance[0])
+
+    @functools.cached_property
     def kernel(self) -> KernelInputs:
         """This model as the compiled drive-off's one-member input bundle (every step of the hold checked)."""
         return kernel_inputs(ModelStack.of_models([self]))
@@ -248,6 +253,16 @@ class ModelStack:
     def parameters(self):
         """The members' vehicles as one (:func:`clutchstudy.parameters.stack_parameters`), or None; stacked once."""
         return stack_parameters(self.vehicles)
+
+    @functools.cached_property
+    def launch(self) -> launch.LaunchTorques:
+        """Every member's launch torques (:func:`clutchstudy.launch.launch_torques`), arrays of shape (n,)."""
+        n = len(self)
+        if self.parameters is not None:
+            torques = launch.launch_torques(self.parameters, self.reduced, self.resistance[:, 0])
+            return launch.LaunchTorques(*(np.array(np.broadcast_to(t, (n,)), dtype=float) for t in torques))
+        each = [self.model(i).launch for i in range(n)]
+        return launch.LaunchTorques(*(np.array([t[k] for t in each], dtype=float) for k in range(4)))
 
     def model(self, i: int) -> DriveOffModel:
         """Member ``i`` as a DriveOffModel."""
@@ -403,6 +418,7 @@ def kernel_inputs(stack: ModelStack, hold_stride: int = 1, max_time: float = MAX
         modulation_end_travel=each(lambda v: v.driver.modulation_end_travel),
         clamp_load=each(lambda v: v.clutch.clamp_load),
         final_release_time=each(lambda v: v.driver.final_release_time),
+        torque_hold=stack.launch.hold,
         engine_inertia=each(lambda v: v.engine.inertia),
         wot_speed=wot_speed, wot_torque=wot_torque, wot_points=wot_points,
         stall_speed=wot_speed[:, 0].copy(),

@@ -105,8 +105,9 @@ class Driver:
     launch_speed: float  #: engine speed when region C starts, rad/s
     modulation_end_travel: float  #: pressure-plate travel at the end of region D, m
     initial_slip_time: float  #: first guess of the slip-time iteration, s
-    minimum_release_time: float  #: shortest modulation zone the driver makes, s
+    minimum_release_time: float  #: shortest modulation zone the driver makes, s (0: no floor, an override)
     final_release_time: float  #: region E: from the end of the zone to the pedal fully up, s
+    launch_acceleration: float  #: largest vehicle acceleration the driver accepts while the clutch slips, m/s²
 
 
 @dataclass(frozen=True)

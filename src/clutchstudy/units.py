@@ -37,6 +37,7 @@ DIMENSION_NAMES = {
     "kg*m^2": "a moment of inertia",
     "s": "a time",
     "rad/s": "an angular speed",
+    "m/s^2": "an acceleration",
     "N": "a force",
     "N*m": "a torque",
     "N*m*s/rad": "a rotational damping coefficient",

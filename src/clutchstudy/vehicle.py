@@ -290,7 +290,7 @@ def between(low, high, unit):
 
 def _unit_of(unit):
     """SI unit a bound written in ``unit`` converts to (only the units the range checks use)."""
-    return {"": "", "t": "kg", "s": "s", "degC": "K"}[unit]
+    return {"": "", "t": "kg", "s": "s", "degC": "K", "m/s^2": "m/s^2"}[unit]
 
 
 #: What a real tyre designation can say: width in mm, aspect in %, rim in inches.
@@ -452,13 +452,13 @@ def _shaft(key, doc, outer, inner, length, damping):
 
 _THERMAL_PARTS = {
     # part: (material and role, mass, specific heat, initial temperature, its source)
-    "plate": ("pressure plate (grey cast iron)", "35.765 kg", "500 J/(kg*K)", "101 degC", "paper, Eq. 34"),
+    "plate": ("pressure plate (grey cast iron)", "35.4218 kg", "500 J/(kg*K)", "101 degC", "paper, Eq. 34"),
     "flywheel": ("flywheel (grey cast iron)", "45 kg", "500 J/(kg*K)", "90 degC", "paper, Eq. 34"),
     "housing": ("clutch housing (aluminium bell housing)", "30 kg", "900 J/(kg*K)", "80 degC",
                 "paper, Eq. 34"),
 }
 #: The reference truck's conductances, the template's examples.
-_REFERENCE_CONDUCTANCE = {"plate": "26.1838 W/K", "flywheel": "30 W/K", "housing": "30 W/K"}
+_REFERENCE_CONDUCTANCE = {"plate": "26.2954 W/K", "flywheel": "30 W/K", "housing": "30 W/K"}
 _CONDUCTANCE_PATH = {"plate": "plate to housing", "flywheel": "flywheel to housing",
                      "housing": "housing to ambient air"}
 
@@ -524,7 +524,7 @@ SCHEMA: dict[str, Section | Field] = {
         (NON_NEGATIVE, POSITIVE_PEAK, ENDS_AT_ZERO, same_length("engine.full_load.speed"))),
     "engine.governor_droop": Field(
         "number", "", "speed droop of the all-speed governor that holds the launch speed: the sag from no "
-        "load to full load, as a fraction of the set speed", "8.8467 %", "4-10 %",
+        "load to full load, as a fraction of the set speed", "7.56563 %", "4-10 %",
         "engine data sheet (governor setting)", (DROOP,)),
 
     "clutch": Section(cls=Clutch),
@@ -660,18 +660,25 @@ SCHEMA: dict[str, Section | Field] = {
         (within("engine.full_load.speed"), above("engine.idle_speed"))),
     "driver.modulation_end_travel": Field(
         "quantity", "m", "pressure-plate travel at the end of the modulation zone (region D)",
-        "0.758715 mm", "0.5-1.0 mm", "a measured launch, or clutchstudy calibrate",
+        "0.834919 mm", "0.5-1.0 mm", "a measured launch, or clutchstudy calibrate",
         (POSITIVE, within("clutch.cushion.travel"))),
     "driver.initial_slip_time": Field(
         "quantity", "s", "first guess of the slip-time iteration (Eq. 4)", "2.0 s", "1-3 s",
         "any plausible guess", (POSITIVE, between(0.2, 10, "s"))),
     "driver.minimum_release_time": Field(
-        "quantity", "s", "shortest modulation zone the driver makes: a launch that would lock sooner "
-        "is released over this time", "1.5 s", "0.5-2 s",
-        "estimate; measured launches of the paper's truck slip 2.3-3.5 s", (POSITIVE, between(0.2, 10, "s"))),
+        "quantity", "s", "optional override: a shortest modulation zone the driver makes whatever the truck "
+        "(0 s or absent: none; the launch is then decided by the launch acceleration, the adhesion and the "
+        "engine)", "0 s", "0 s (none), or 0.5-2 s", "your own measurement of a driver's habit",
+        (NON_NEGATIVE, between(0, 10, "s")), default=0.0),
     "driver.final_release_time": Field(
         "quantity", "s", "region E: from the end of the modulation zone to the pedal fully up, the clamp "
         "force rising to the full clamp load", "0.5 s", "0.2-1 s", "estimate", (POSITIVE, between(0.05, 10, "s"))),
+    "driver.launch_acceleration": Field(
+        "quantity", "m/s^2", "largest vehicle acceleration the driver accepts while the clutch slips: the "
+        "clutch torque is held at what gives it (or less, where the adhesion or the engine allow less)",
+        "1.0 m/s^2", "0.5-1.5 m/s^2",
+        "VECTO's driver acceleration limit for trucks from standstill (Truck.vacc: 1 m/s^2 up to 25 km/h)",
+        (POSITIVE, between(0.05, 5, "m/s^2")), default=1.0),
 
     **_thermal(),
 

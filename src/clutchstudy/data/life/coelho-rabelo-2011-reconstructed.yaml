@@ -8,7 +8,7 @@ provenance: 'Fig. 15 of Akkurt, Anlas & Bedir (2018) reproduces the life curve o
 power_unit: W/cm^2
 life_unit: h
 points:
-- - 1.8983754621582998
+- - 1.8983388773190346
   - 53.9
-- - 7.674751288743738
+- - 7.628980919514599
   - 0.23875

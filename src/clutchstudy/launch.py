@@ -1,0 +1,172 @@
+"""What the driver lets the clutch carry while it slips: the torque hold of a launch.
+
+A driver does not let the clutch take whatever the pedal's schedule would
+give.  While it slips they hold its torque at what the launch needs and the
+truck allows, and release the pedal fully once engine and gearbox turn
+together.  The hold is the least of three torques at the clutch, each a
+measurable behaviour or a physical bound:
+
+- the torque that accelerates the truck at the largest launch acceleration
+  the driver accepts (``driver.launch_acceleration``, VECTO's driver
+  acceleration limit for trucks from standstill, 1 m/s²);
+- the torque whose tractive force equals the adhesion of the driven axles
+  (more spins the wheels: a driver backs off the moment they do);
+- the largest torque the engine sustains above its idle speed under its
+  governor (more and it sags below idle and stalls).
+
+A truck whose road load at rest already exceeds the adhesion or the engine's
+torque cannot launch in this gear on this grade: that is a physical refusal,
+not a launch.  Every torque is reduced to the input shaft, as the integrator
+works (Eqs. 10-11), and every function takes floats or arrays.
+"""
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+
+from . import engine, limits
+
+#: The constraints that can decide the hold, in the order :func:`torque_hold` reports them.
+HOLD_CONSTRAINTS = ("acceleration", "adhesion", "engine")
+
+
+def acceleration_torque(resistance_at_rest, rigid_inertia, acceleration, total_ratio, dynamic_radius):
+    """Clutch torque that accelerates the rigid driveline and truck at ``acceleration``, N m.
+
+    T = T_R,R(0) + J_eq a i_t i_f / r_dyn: the road load at rest reduced to the
+    input shaft plus the reduced inertia times the reduced wheel's angular
+    acceleration (ω_W,R = i_t i_f v / r_dyn).
+
+    Parameters
+    ----------
+    resistance_at_rest : float or array_like
+        Road load at rest reduced to the input shaft, N m (Eqs. 13-20).
+    rigid_inertia : float or array_like
+        J_eq of the rigid driveline and truck at the input shaft, kg m².
+    acceleration : float or array_like
+        Vehicle acceleration, m/s².
+    total_ratio : float or array_like
+        i_t i_f.
+    dynamic_radius : float or array_like
+        r_dyn, m (Eq. 15).
+    """
+    return resistance_at_rest + rigid_inertia * acceleration * total_ratio / dynamic_radius
+
+
+def adhesion_torque(adhesion_force, total_ratio, dynamic_radius):
+    """Clutch torque whose tractive force equals the driven axles' adhesion, N m.
+
+    T = F_adh r_dyn / (i_t i_f), the adhesion (:func:`clutchstudy.limits.adhesion_force`)
+    reduced to the input shaft; the inertia of the shafts between clutch and
+    wheels is neglected, which errs on the side of the tyres.
+    """
+    return adhesion_force * dynamic_radius / total_ratio
+
+
+def sustainable_engine_torque(idle_speed, set_speed, gain, table_speed, table_torque):
+    """Largest torque the governed engine delivers in steady state at or above its idle speed, N m.
+
+    Loaded with a constant torque, the engine sags from its set speed until
+    the governor's droop line, capped by the full-load curve
+    (:func:`clutchstudy.engine.governed_torque`), matches it.  That speed is at
+    or above idle for every torque up to the largest value of the capped
+    droop line between idle and the set speed, which this returns.  The
+    capped line is piecewise linear, so its largest value is at idle, at a
+    point of the full-load table or where the droop line crosses a segment of
+    the table: all of them are evaluated (exact, no grid).
+
+    Parameters
+    ----------
+    idle_speed, set_speed : float or array_like
+        rad/s.
+    gain : float or array_like
+        Governor gain, N m s/rad (:func:`clutchstudy.engine.governor_gain`).
+    table_speed, table_torque : array_like
+        Full-load curve (rad/s, increasing; N m), shared by every member.
+    """
+    idle, top, gain = np.broadcast_arrays(*(np.asarray(a, dtype=float)[..., None]
+                                            for a in (idle_speed, set_speed, gain)))
+    x, y = np.asarray(table_speed, dtype=float), np.asarray(table_torque, dtype=float)
+    slope = np.diff(y) / np.diff(x)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        # Where T_WOT = y_k + s_k (ω - x_k) meets gain (ω_set - ω), on each segment k.
+        crossing = (gain * top - y[:-1] + slope * x[:-1]) / (gain + slope)
+    crossing = np.where((crossing >= x[:-1]) & (crossing <= x[1:]), crossing, idle)
+    candidates = np.clip(np.concatenate([idle, np.broadcast_to(x, idle.shape[:-1] + x.shape), crossing], axis=-1),
+                         idle, top)
+    return engine.governed_torque(candidates, top, gain, x, y).max(axis=-1)
+
+
+def torque_hold(acceleration, adhesion, engine_limit):
+    """The driver's hold, the least of the three torques, and which decides it.
+
+    Returns (hold, index into :data:`HOLD_CONSTRAINTS`), arrays of the
+    broadcast shape (a tie goes to the first in that order).
+    """
+    torques = np.stack(np.broadcast_arrays(np.asarray(acceleration, dtype=float), np.asarray(adhesion, dtype=float),
+                                           np.asarray(engine_limit, dtype=float)))
+    deciding = np.argmin(torques, axis=0)
+    return np.min(torques, axis=0), deciding
+
+
+class LaunchTorques(NamedTuple):
+    """The three torques at the clutch a launch's hold is the least of, N m (arrays for many members)."""
+
+    acceleration: np.ndarray  #: :func:`acceleration_torque` at ``driver.launch_acceleration``
+    adhesion: np.ndarray  #: :func:`adhesion_torque`
+    engine: np.ndarray  #: :func:`sustainable_engine_torque`
+    resistance_at_rest: np.ndarray  #: the road load at rest at the clutch, N m
+
+    @property
+    def hold(self):
+        """The driver's torque hold, N m (:func:`torque_hold`)."""
+        return torque_hold(self.acceleration, self.adhesion, self.engine)[0]
+
+    @property
+    def deciding(self):
+        """Which of :data:`HOLD_CONSTRAINTS` decides the hold (an array of names for many members)."""
+        names = np.array(HOLD_CONSTRAINTS, dtype=object)[torque_hold(self.acceleration, self.adhesion,
+                                                                     self.engine)[1]]
+        return names if np.ndim(names) else str(names)
+
+
+def launch_torques(vehicle, reduced, resistance_at_rest) -> LaunchTorques:
+    """The launch torques of a vehicle (or a stacked one, :func:`clutchstudy.parameters.stack_parameters`).
+
+    ``reduced`` is its :class:`clutchstudy.model.ReducedDriveline`,
+    ``resistance_at_rest`` the reduced road load at rest (c0 of the
+    resistance polynomial), N m.
+    """
+    e, body, road, d = vehicle.engine, vehicle.body, vehicle.road, vehicle.driver
+    gain = engine.governor_gain(d.launch_speed, e.governor_droop, e.full_load_speed, e.full_load_torque)
+    adhesion = limits.adhesion_force(body.mass, body.driven_axle_share, road.adhesion_coefficient, road.grade)
+    return LaunchTorques(
+        acceleration=acceleration_torque(resistance_at_rest, reduced.rigid_inertia, d.launch_acceleration,
+                                         reduced.total_ratio, reduced.dynamic_radius),
+        adhesion=adhesion_torque(adhesion, reduced.total_ratio, reduced.dynamic_radius),
+        engine=sustainable_engine_torque(e.idle_speed, d.launch_speed, gain, e.full_load_speed, e.full_load_torque),
+        resistance_at_rest=np.asarray(resistance_at_rest, dtype=float),
+    )
+
+
+def refused(torques: LaunchTorques):
+    """Whether static physics forbids the launch: the road load at rest reaches the adhesion or the
+    engine's sustainable torque (arrays for many members)."""
+    return (torques.resistance_at_rest >= torques.adhesion) | (torques.resistance_at_rest >= torques.engine)
+
+
+def static_refusal(torques: LaunchTorques, gear_ratio=None) -> str:
+    """Why static physics forbids this launch ("" if it does not): the road load at rest against the
+    adhesion and the engine, both at the clutch.  For one vehicle (floats)."""
+    load = float(torques.resistance_at_rest)
+    if load >= float(torques.adhesion):
+        return (f"the road load at rest (grade and rolling resistance) needs {load:.0f} N*m at the clutch, "
+                f"more than the driven axles' adhesion transmits ({float(torques.adhesion):.0f} N*m): the wheels "
+                f"spin before the truck moves")
+    if load >= float(torques.engine):
+        gear = "" if gear_ratio is None else f" (first gear {gear_ratio:g})"
+        return (f"the road load at rest needs {load:.0f} N*m at the clutch, more than the engine sustains above "
+                f"its idle speed ({float(torques.engine):.0f} N*m): it cannot hold the truck on this grade in this "
+                f"gear{gear}")
+    return ""
