@@ -8,6 +8,7 @@ import pytest
 
 from clutchstudy import checks, clutch
 from clutchstudy.driveoff import simulate_driveoff
+from clutchstudy.integrator import OUT
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "vehicles"
 G = 9.80665
@@ -119,15 +120,17 @@ def test_weak_clutch_is_flagged(reference):
     assert any("below the engine's peak torque" in w and "may not synchronise" in w for w in found)
 
 
-def test_too_strong_end_of_zone_is_flagged_and_does_grab(reference):
+def test_too_strong_end_of_zone_is_flagged_and_the_hold_decides(reference):
     # full clamp at the end of the zone: 1.52 x the peak torque
     strong = _replace(reference, "driver", modulation_end_travel=float(reference.clutch.cushion_travel[-1]))
     found = checks.vehicle_warnings(strong)
     assert any("far above the engine's peak torque" in w for w in found)
-    # the warning is not a false alarm: the clutch locks within the shortest release, and harder
-    grabbing, normal = simulate_driveoff(strong, 1), simulate_driveoff(reference, 1)
-    assert grabbing.status == "release_limited" and normal.status == "fixed_point"
-    assert grabbing.limits["jerk"].value > normal.limits["jerk"].value
+    # the warning is not a false alarm: the schedule reaches the driver's hold sooner, so the hold
+    # carries a longer part of a shorter slip
+    strong_run, normal = simulate_driveoff(strong, 1), simulate_driveoff(reference, 1)
+    assert strong_run.slip_time < normal.slip_time
+    share = [r.simulation.summary[OUT["hold_time_s"]] / r.slip_time for r in (strong_run, normal)]
+    assert share[0] > share[1] > 0
 
 
 def test_grade_too_steep_is_flagged(reference):

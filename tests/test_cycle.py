@@ -94,8 +94,8 @@ def test_life_range_is_enforced_unless_extrapolating(truck):
 
 def test_incomplete_cycle_reports_the_failing_drive_off(truck):
     weak = dataclasses.replace(truck, clutch=dataclasses.replace(truck.clutch, fade_rate=0.004))
-    result = run_cycle(weak, 1, 30, 15.0, allow_incomplete=True)
-    # as mu fades the slips grow until a drive-off outlasts its 15 s interval
+    result = run_cycle(weak, 1, 30, 6.0, allow_incomplete=True)
+    # as mu fades below what the driver's hold asks, the slips grow until a drive-off outlasts its 6 s interval
     assert result.failure_status == "longer_than_interval"
     assert result.failure.startswith(f"drive-off {len(result.drive_offs) + 1} of 30")
     assert len(result.drive_offs) < 30

@@ -195,7 +195,7 @@ def vehicle(tmp_path):
         road=Road(grade=0.12, surface_coefficient=1.0, ambient_temperature=298.15, ambient_pressure=101325.0,
                   adhesion_coefficient=0.8),
         driver=Driver(launch_speed=168.3, modulation_end_travel=0.8e-3, initial_slip_time=2.0,
-                      minimum_release_time=1.5, final_release_time=0.5),
+                      minimum_release_time=0.0, final_release_time=0.5, launch_acceleration=1.0),
         thermal=Thermal(plate_mass=25.0, flywheel_mass=45.0, housing_mass=30.0, plate_specific_heat=500.0,
                         flywheel_specific_heat=500.0, housing_specific_heat=900.0, plate_conductance=30.0,
                         flywheel_conductance=30.0, housing_conductance=30.0, plate_conductance_cooling=20.0,

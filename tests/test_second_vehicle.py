@@ -6,9 +6,9 @@ import pytest
 
 from clutchstudy import checks
 from clutchstudy.cycle import run_cycle
-from clutchstudy.driveoff import SOUND_STATUSES, simulate_driveoff
+from clutchstudy.driveoff import HOLD_STATUSES, SOUND_STATUSES, simulate_driveoff
 from clutchstudy.integrator import OUT
-from clutchstudy.vehicle import load_vehicle
+from clutchstudy.vehicle import load_vehicle, with_values
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "vehicles"
 
@@ -41,11 +41,9 @@ def test_passes_the_checks(medium):
 def test_launches_with_every_profile(launches, profile):
     r = launches[profile]
     assert r.sound
-    # the driver's zone: the slip time it produces (Eq. 4's fixed point), or the shortest release
-    if r.status == "fixed_point":
-        assert r.slip_time == pytest.approx(r.zone_duration, rel=1e-3)
-    else:
-        assert r.status == "release_limited" and r.slip_time < r.zone_duration == r.vehicle.driver.minimum_release_time
+    # the driver's zone: the slip time it produces (Eq. 4's fixed point), the driver's hold deciding or not
+    assert r.status in ("fixed_point", *HOLD_STATUSES)
+    assert r.slip_time == pytest.approx(r.zone_duration, rel=1e-3)
     assert r.slip_time > 0 and r.energy > 0
     df = r.to_dataframe()
     locked = df["time_s"] >= r.simulation.summary[OUT["lock_time_s"]] + 1e-9
@@ -64,11 +62,15 @@ def test_pedal_profiles_order_the_slip_times(launches):
 
 
 def test_differs_from_the_reference_truck(medium, reference, launches):
+    # with the reference's driver, a lighter truck for its engine (less road load per peak torque) makes
+    # cooler launches
+    same_driver = with_values(medium, {"driver.launch_acceleration": reference.driver.launch_acceleration})
     for p in (1, 2, 3):
-        ref = simulate_driveoff(reference, p)
-        # a lighter truck for its engine: less road load per peak torque, so shorter, cooler launches
-        assert launches[p].slip_time < ref.slip_time
-        assert launches[p].specific_energy < ref.specific_energy
+        ref, mine = simulate_driveoff(reference, p), simulate_driveoff(same_driver, p)
+        assert mine.specific_energy < ref.specific_energy
+        # its own driver accepts less acceleration (VECTO's generic 1 m/s^2): a longer, gentler launch
+        assert launches[p].slip_time > mine.slip_time
+        assert launches[p].limits["jerk"].value < mine.limits["jerk"].value
     assert checks.vehicle_summary(medium)["road_load_ratio"] < checks.vehicle_summary(reference)["road_load_ratio"]
 
 

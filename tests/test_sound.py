@@ -22,11 +22,17 @@ def variant(vehicle, mass_factor=1.0, grade=None):
 
 
 def assert_real_launch(result):
-    """A sound status, a slip a driver makes, and a lock that comes with the truck moving."""
-    assert result.sound and result.status in SOUND_STATUSES
+    """A slip a driver makes and a lock that comes with the truck moving; sound, or named for the one
+    check it fails: the tyres' adhesion, which the lock's shuffle overshoots where the driver holds the
+    clutch at the adhesion with the fast-start pedal."""
     assert result.slip_time >= 0.3
-    assert result.lock_speed_ratio >= 0.3
+    assert result.lock_speed_ratio >= 0.9
     assert result.energy > 0
+    if result.status == "wheel_spin":
+        assert result.limits_exceeded == ["traction_over_adhesion"] and result.profile == 3
+    else:
+        assert result.sound and result.status in SOUND_STATUSES and not result.limits_exceeded[:1] == [
+            "traction_over_adhesion"]
 
 
 @pytest.mark.parametrize("mass_factor,grade", [(0.5, 0.0), (0.6, 0.08), (0.6, 0.16), (0.7, 0.04)])

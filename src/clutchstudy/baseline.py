@@ -2,7 +2,8 @@
 
 The speed-and-accuracy baseline of ``clutchstudy bench``: the identical model
 (governed engine, stick-slip clutch, reduced driveline, held vehicle, thermal
-network, pedal through the zone and region E, lasting lock-up) written
+network, pedal through the zone and region E, the driver's torque hold until
+the first lock, lasting lock-up) written
 straightforwardly as continuous equations and integrated with RK45 at tight
 tolerance, mode by mode, with solve_ivp events at every mode change (slip
 crossing zero, lock breaking, vehicle released or stopping, engine stall)
@@ -62,6 +63,8 @@ def simulate_reference(model: DriveOffModel, profile: int, zone_duration: float,
         return clutch.clutch_torque_capacity(force, c.faces, mu, model.torque_per_unit_force / c.faces)
 
     gain = engine.governor_gain(d.launch_speed, e.governor_droop, e.full_load_speed, e.full_load_torque)
+    hold = float(model.launch.hold)
+    first_lock = []  # empty until the clutch first locks: until then the driver holds its torque at ``hold``
 
     def engine_torque(w):
         return float(engine.governed_torque(w, d.launch_speed, gain, e.full_load_speed, e.full_load_torque))
@@ -78,7 +81,8 @@ def simulate_reference(model: DriveOffModel, profile: int, zone_duration: float,
             dx = A @ x + B @ np.array([engine_torque(y[0]), t_res])
             power, dw_e = 0.0, dx[0]
         else:
-            t_clutch = sign * capacity(t, y[6])
+            carried = capacity(t, y[6])
+            t_clutch = sign * (carried if first_lock else min(carried, hold))
             dx = A @ x + B @ np.array([t_clutch, t_res])
             power = t_clutch * (y[0] - y[1])
             dw_e = (engine_torque(y[0]) - t_clutch) / e.inertia
@@ -136,6 +140,7 @@ def simulate_reference(model: DriveOffModel, profile: int, zone_duration: float,
             sign = 1.0 if needed(y) > 0 else -1.0
         elif abs(needed(y)) <= capacity(t, y[6]):
             locked, lock_time = True, t
+            first_lock.append(t)
             common = (e.inertia * y[0] + red.input_inertia * y[1]) / (e.inertia + red.input_inertia)
             y[0] = y[1] = common
             energy_at_lock, slip_at_lock = float(y[9]), float(y[10])

@@ -21,6 +21,7 @@ step, every step of the lock-up check, the same sequence of zones).
 """
 from __future__ import annotations
 
+import copy
 import dataclasses
 import time
 from contextlib import contextmanager
@@ -38,8 +39,10 @@ from .driveoff import (
     SHORTEST_ZONE,
     SOUND_STATUSES,
     STATUSES,
+    WHEEL_SPIN_BACK_OFFS,
     ReleaseSearch,
     _launch_error,
+    backed_off_hold,
     launch_status,
     simulate_driveoff,
 )
@@ -347,6 +350,12 @@ class _Numerics:
         self.hold_step = hold_step
         self.fine = kernel_inputs(stack, hold_stride=self._stride(stack.step, hold_step))
 
+    def held_at(self, torque_hold):
+        """These numerics with each member's torque hold replaced, N m."""
+        other = copy.copy(self)
+        other.fine = self.fine._replace(torque_hold=np.ascontiguousarray(torque_hold, dtype=float))
+        return other
+
     @staticmethod
     def _stride(step, hold_step):
         return max(1, int(round(hold_step / step))) if hold_step else 1
@@ -389,18 +398,41 @@ def _initial_temperatures(vehicles, temperatures):
 def _solve(numerics, profiles, temperatures, first, zones, threads, presolve):
     """Drive-offs of every member from ``temperatures``: the driver's zone searched, or ``zones`` imposed.
 
+    A member whose wheels spin is launched again by a driver who backed off
+    (:func:`clutchstudy.driveoff.backed_off_hold`), as the single drive-off does.
+
     Returns (:class:`_Outcome`, presolve runs per member).
     """
     stack = numerics.stack
+    refused = launch.refused(stack.launch)
+    deciding = stack.launch.deciding.copy()
+    hold = numerics.fine.torque_hold.copy()
+    outcome, coarse_runs = _solve_once(numerics, profiles, temperatures, first, zones, threads, presolve, refused,
+                                       deciding)
+    for _ in range(WHEEL_SPIN_BACK_OFFS):
+        spun = outcome.status == "wheel_spin"
+        if not spun.any():
+            break
+        hold[spun] = backed_off_hold(hold[spun], outcome.limit_values["traction_over_adhesion"][0][spun])
+        deciding[spun] = "adhesion"
+        again, again_coarse = _solve_once(numerics.held_at(hold), profiles, temperatures, first, zones, threads,
+                                          presolve, refused | ~spun, deciding)
+        outcome = _merged(outcome, again, spun)
+        coarse_runs = coarse_runs + np.where(spun, again_coarse, 0)
+    return outcome, coarse_runs
+
+
+def _solve_once(numerics, profiles, temperatures, first, zones, threads, presolve, refused, deciding):
+    """:func:`_solve` with each member's hold as ``numerics`` has it; ``refused`` members are not run."""
+    stack = numerics.stack
     n = len(stack)
     minimum = np.maximum([v.driver.minimum_release_time for v in stack.vehicles], SHORTEST_ZONE)
-    refused = launch.refused(stack.launch)
     coarse_runs = np.zeros(n, dtype=np.int64)
     with _threads(threads) as count:
         chunks = count * CHUNKS_PER_THREAD
         fine = _Runs(numerics.fine, profiles, temperatures, chunks)
         if zones is not None:
-            return _classify(stack, _imposed(fine, zones, refused)), coarse_runs
+            return _classify(stack, _imposed(fine, zones, refused), deciding), coarse_runs
         seed, slope = None, None
         if presolve:
             coarse = _search(_Runs(numerics.coarse(PRESOLVE_FACTOR), profiles, temperatures, chunks), first,
@@ -409,14 +441,30 @@ def _solve(numerics, profiles, temperatures, first, zones, threads, presolve):
             seed = np.where(np.isin(coarse.status, SOUND_STATUSES), coarse.zone, np.nan)
             slope = coarse.slope
         outcome = _search(fine, first, minimum, FIXED_POINT_TOLERANCE, refused, seed, slope)
-        return _classify(stack, outcome), coarse_runs
+        return _classify(stack, outcome, deciding), coarse_runs
 
 
-def _classify(stack, outcome):
-    """``outcome`` with each member's status from its search and its physics (:func:`launch_status`)."""
+def _merged(outcome, again, members):
+    """``outcome`` with the ``members`` (a mask) taken from ``again``; their iterations added up."""
+    fields = {}
+    for f in dataclasses.fields(_Outcome):
+        old, new = getattr(outcome, f.name), getattr(again, f.name)
+        if f.name == "limit_values":
+            fields[f.name] = {name: tuple(np.where(members, b, a) for a, b in zip(old[name], new[name]))
+                              for name in old}
+        elif f.name == "iterations":
+            fields[f.name] = old + np.where(members, new, 0)
+        else:
+            fields[f.name] = np.where(members[:, None] if old.ndim == 2 else members, new, old)
+    return _Outcome(**fields)
+
+
+def _classify(stack, outcome, deciding):
+    """``outcome`` with each member's status from its search and its physics (:func:`launch_status`);
+    ``deciding`` names the constraint of each member's hold."""
     s = outcome.summary
     values = _launch_values(stack, s)
-    outcome.status = launch_status(outcome.status, s[:, OUT["hold_time_s"]], stack.launch.deciding, values,
+    outcome.status = launch_status(outcome.status, s[:, OUT["hold_time_s"]], deciding, values,
                                    s[:, OUT["lock_wheel_speed_rad_s"]] / s[:, OUT["lock_engine_speed_rad_s"]])
     outcome.limit_values = values
     return outcome

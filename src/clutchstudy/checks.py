@@ -316,8 +316,8 @@ def vehicle_warnings(vehicle: VehicleSpec, summary: dict | None = None) -> list[
         found.append(
             f"The clutch capacity at the end of the modulation zone ({s['capacity_end_of_zone_N_m']:.0f} N*m, "
             f"{s['end_of_zone_ratio']:.2f} x the peak torque) is far above the engine's peak torque: the "
-            f"clutch grabs, so launches lock within the driver's shortest release (driver.minimum_release_time) "
-            f"and harshly, or the engine stalls. Lower driver.modulation_end_travel or the clutch.cushion.force "
+            f"pedal's schedule reaches the driver's torque hold early in the zone, so the hold, not the pedal "
+            f"profile, shapes most of the launch. Lower driver.modulation_end_travel or the clutch.cushion.force "
             f"curve (about 1.1-1.3 x).")
     if road >= peak:
         found.append(

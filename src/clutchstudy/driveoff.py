@@ -109,6 +109,23 @@ STATUSES = {**SEARCH_STATUSES, **HOLD_STATUSES, **PHYSICAL_STATUSES}
 SOUND_STATUSES = ("fixed_point", "release_limited", "lock_boundary", "imposed_zone", *HOLD_STATUSES)
 
 
+#: How often a driver backs off after the wheels spin (:func:`backed_off_hold`) before the launch
+#: counts as one that spins them (``wheel_spin``).
+WHEEL_SPIN_BACK_OFFS = 3
+#: Margin below the adhesion a driver keeps after a spin, a share of the hold.
+SPIN_MARGIN = 0.01
+
+
+def backed_off_hold(hold, traction_over_adhesion):
+    """The torque hold of a driver who felt the wheels spin: the hold scaled so that the launch's peak
+    tractive force (which goes with the hold) meets the adhesion, less :data:`SPIN_MARGIN`, N m.
+
+    The lock's shuffle carries the drive-shaft torque past the hold's static value, most with the
+    fast-start pedal; a driver at the adhesion backs off by as much.
+    """
+    return hold / np.asarray(traction_over_adhesion) * (1.0 - SPIN_MARGIN)
+
+
 def launch_status(search_status, hold_time, deciding, limit_values, lock_speed_ratio):
     """What a launch is, from its zone search and its physics (arrays for many, or one of each).
 
@@ -269,8 +286,10 @@ class ReleaseSearch:
         narrow = both & ~settled & (width <= self.tolerance * lo)
         self._finish(members[narrow], "lock_boundary", lo[narrow])
         refine = both & ~settled & ~narrow
-        inside = np.isfinite(falsi) & (falsi > lo + 0.01 * width) & (falsi < hi - 0.01 * width)
-        nxt[refine] = np.where(inside, falsi, 0.5 * (lo + hi))[refine]
+        # False position kept a hundredth of the bracket inside its ends: a point at an end would not
+        # shrink the bracket; bisection where the secant is undefined.
+        clamped = np.clip(falsi, lo + 0.01 * width, hi - 0.01 * width)
+        nxt[refine] = np.where(np.isfinite(falsi), clamped, 0.5 * (lo + hi))[refine]
         searching = self.status[members] == ""
         out_of_rounds = searching & (self.iterations[members] >= self.max_iterations)
         self._finish(members[out_of_rounds], "not_converged", zone[out_of_rounds])
@@ -311,7 +330,7 @@ def _launch_error(model, status, profile, zone_duration, t):
 
 
 def simulate(model: DriveOffModel, profile: int, zone_duration: float, temperatures=None,
-             every_step: bool = True) -> Simulation:
+             every_step: bool = True, torque_hold=None) -> Simulation:
     """Integrate one drive-off whose modulation zone lasts ``zone_duration`` s.
 
     Parameters
@@ -327,6 +346,9 @@ def simulate(model: DriveOffModel, profile: int, zone_duration: float, temperatu
     every_step : bool
         Keep a history row per step; without, only the start and the final
         state (the same numbers: all a zone search needs).
+    torque_hold : float, optional
+        The driver's torque hold, N m, instead of the model's (a driver who
+        backed off after the wheels spun, :func:`backed_off_hold`).
 
     Raises
     ------
@@ -336,7 +358,7 @@ def simulate(model: DriveOffModel, profile: int, zone_duration: float, temperatu
     v = model.vehicle
     temps0 = v.thermal.initial_temperatures if temperatures is None else np.asarray(temperatures, dtype=float)
     pedal.check_profile(profile)
-    kernel = model.kernel
+    kernel = model.kernel if torque_hold is None else model.kernel._replace(torque_hold=np.array([torque_hold]))
     history = np.empty((int(kernel.max_steps[0]) + 1 if every_step else 2, len(COLUMNS)))
     summary = np.empty(len(SUMMARY))
     status, rows = integrate_driveoff(kernel, 0, profile, float(zone_duration), temps0, history, summary,
@@ -490,7 +512,7 @@ def search_zone(run, slip_of, first_guess, minimum, tolerance: float = FIXED_POI
 
 
 def driver_zone(model: DriveOffModel, profile: int, temperatures=None, initial_guess=None,
-                tolerance: float = FIXED_POINT_TOLERANCE):
+                tolerance: float = FIXED_POINT_TOLERANCE, torque_hold=None):
     """The driver's modulation zone max(τ_min, τ*) for one launch (:func:`search_zone`).
 
     Returns (simulation at that zone, status, [(assumed, calculated), ...]).
@@ -503,11 +525,12 @@ def driver_zone(model: DriveOffModel, profile: int, temperatures=None, initial_g
     """
     d = model.vehicle.driver
     guess = d.initial_slip_time if initial_guess is None else initial_guess
-    status, zone, _, trace = search_zone(lambda z: simulate(model, profile, z, temperatures, every_step=False),
+    status, zone, _, trace = search_zone(lambda z: simulate(model, profile, z, temperatures, every_step=False,
+                                                            torque_hold=torque_hold),
                                          lambda r: r.slip_time, guess, max(d.minimum_release_time, SHORTEST_ZONE),
                                          tolerance)
     # The search keeps no time series; the run at the zone found is repeated with one (the same numbers).
-    return simulate(model, profile, zone, temperatures), status, trace
+    return simulate(model, profile, zone, temperatures, torque_hold=torque_hold), status, trace
 
 
 def simulate_driveoff(vehicle: VehicleSpec, profile: int, plate_temperature=None, model: DriveOffModel | None = None,
@@ -545,15 +568,22 @@ def simulate_driveoff(vehicle: VehicleSpec, profile: int, plate_temperature=None
     temperatures = np.array(vehicle.thermal.initial_temperatures if temperatures is None else temperatures, dtype=float)
     if plate_temperature is not None:
         temperatures[0] = plate_temperature
-    if zone_duration is not None:
-        run = simulate(model, profile, zone_duration, temperatures)
-        status, trace = "imposed_zone", [(zone_duration, run.slip_time)]
-    else:
-        run, status, trace = driver_zone(model, profile, temperatures, initial_guess)
-    values = limits.launch_values(vehicle, model.reduced, run.summary)
-    s = run.summary
-    status = launch_status(status, s[OUT["hold_time_s"]], model.launch.deciding, values,
-                           s[OUT["lock_wheel_speed_rad_s"]] / s[OUT["lock_engine_speed_rad_s"]])
+    hold, deciding, trace = None, model.launch.deciding, []
+    for spins in range(WHEEL_SPIN_BACK_OFFS + 1):
+        if zone_duration is not None:
+            run = simulate(model, profile, zone_duration, temperatures, torque_hold=hold)
+            status, tried = "imposed_zone", [(zone_duration, run.slip_time)]
+        else:
+            run, status, tried = driver_zone(model, profile, temperatures, initial_guess, torque_hold=hold)
+        trace += tried
+        values = limits.launch_values(vehicle, model.reduced, run.summary)
+        s = run.summary
+        status = launch_status(status, s[OUT["hold_time_s"]], deciding, values,
+                               s[OUT["lock_wheel_speed_rad_s"]] / s[OUT["lock_engine_speed_rad_s"]])
+        if status != "wheel_spin" or spins == WHEEL_SPIN_BACK_OFFS:
+            break
+        hold = backed_off_hold(model.launch.hold if hold is None else hold, values["traction_over_adhesion"][0])
+        deciding = "adhesion"
     return DriveOffResult(vehicle=vehicle, profile=profile, slip_time=run.slip_time, energy=run.energy,
                           friction_area=model.friction_area, iterations=len(trace), status=status,
                           simulation=run, iteration_history=trace,

@@ -676,7 +676,7 @@ SCHEMA: dict[str, Section | Field] = {
     "driver.launch_acceleration": Field(
         "quantity", "m/s^2", "largest vehicle acceleration the driver accepts while the clutch slips: the "
         "clutch torque is held at what gives it (or less, where the adhesion or the engine allow less)",
-        "1.0 m/s^2", "0.5-1.5 m/s^2",
+        "2.0 m/s^2", "1 m/s^2 (VECTO's generic truck driver) to 2 m/s^2 (the paper's test driver)",
         "VECTO's driver acceleration limit for trucks from standstill (Truck.vacc: 1 m/s^2 up to 25 km/h)",
         (POSITIVE, between(0.05, 5, "m/s^2")), default=1.0),
 
