@@ -15,7 +15,7 @@ from clutchstudy.batch import (
 )
 from clutchstudy.calibration import with_parameters
 from clutchstudy.cycle import run_cycle
-from clutchstudy.driveoff import LaunchError, simulate, simulate_driveoff
+from clutchstudy.driveoff import HOLD_STATUSES, LaunchError, simulate, simulate_driveoff
 from clutchstudy.model import DEFAULT_STEP, build_model
 from clutchstudy.vehicle import load_vehicle
 
@@ -32,12 +32,17 @@ def _load(path):
 
 @pytest.fixture(scope="module")
 def variants(truck):
-    """Members of every regime: the three profiles (fixed point, fixed point, release limited), a flatter,
-    a heavier, a light and a flat-road truck."""
+    """Members of every regime: the three profiles (the engine's hold), a flatter, a heavier, a light
+    (the launch acceleration's hold) and a flat-road truck, a very light truck whose driver backs off after
+    the wheels spin (the adhesion's hold), a pedal whose schedule stays below every hold (fixed point) and
+    a driver's shortest release as an override (release limited)."""
     vehicles = [truck, truck, truck, with_parameters(truck, {"road.grade": 0.10}),
                 with_parameters(truck, {"vehicle.mass": truck.body.mass * 1.1}),
-                with_parameters(truck, {"vehicle.mass": 20e3}), with_parameters(truck, {"road.grade": 0.0})]
-    return vehicles, [1, 2, 3, 3, 2, 1, 1]
+                with_parameters(truck, {"vehicle.mass": 20e3}), with_parameters(truck, {"road.grade": 0.0}),
+                with_parameters(truck, {"vehicle.mass": 10e3, "road.grade": 0.04}),
+                with_parameters(truck, {"driver.modulation_end_travel": 0.6e-3}),
+                with_parameters(truck, {"driver.minimum_release_time": 3.0})]
+    return vehicles, [1, 2, 3, 3, 2, 1, 1, 3, 1, 1]
 
 
 def test_exact_mode_repeats_simulate_driveoff_bit_for_bit(variants):
@@ -45,7 +50,7 @@ def test_exact_mode_repeats_simulate_driveoff_bit_for_bit(variants):
     vehicles, profiles = variants
     table = batch_driveoffs(vehicles, profiles, **SINGLE_DRIVEOFF_NUMERICS)
     assert list(table.columns) == list(RESULT_COLUMNS)
-    assert {"fixed_point", "release_limited"} <= set(table["status"])
+    assert {"fixed_point", "release_limited", *HOLD_STATUSES} <= set(table["status"])
     for (_, row), v, p in zip(table.iterrows(), vehicles, profiles):
         single = simulate_driveoff(v, p)
         assert row["status"] == single.status and row["sound"] == single.sound and row["error"] == ""

@@ -23,7 +23,7 @@ def test_driveoff_json_and_csv(tmp_path):
     for key in ("slip_time_s", "energy_J", "specific_energy_J_per_cm2", "iterations", "status", "sound",
                 "lock_speed_ratio", "limits"):
         assert key in data
-    assert data["status"] == "fixed_point" and data["sound"] is True
+    assert data["status"] == "engine_limited" and data["sound"] is True
     assert set(data["limits"]["jerk"]) >= {"value", "limit", "unit", "within"}
     header = csv.read_text().splitlines()[0].split(",")
     for column in ("time_s", "engine_speed_rad_s", "input_shaft_speed_rad_s", "clutch_torque_Nm",

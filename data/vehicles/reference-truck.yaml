@@ -84,7 +84,7 @@ thermal:
   plate_specific_heat: 500 J/(kg*K)
   flywheel_specific_heat: 500 J/(kg*K)
   housing_specific_heat: 900 J/(kg*K)
-  plate_conductance: 26.2954 W/K
+  plate_conductance: 26.2952 W/K
   flywheel_conductance: 30 W/K
   housing_conductance: 30 W/K
   plate_heat_fraction: 0.5

@@ -66,6 +66,8 @@ TORNADO_PARAMETERS = {
     "cushion clamp force (scale)": _scaled_cushion,
     "friction coefficient": _scaled_parameter("clutch.friction_coefficient"),
     "modulation-zone end travel": _scaled_parameter("driver.modulation_end_travel"),
+    "launch acceleration": _scaled_parameter("driver.launch_acceleration"),
+    "adhesion coefficient": _scaled_parameter("road.adhesion_coefficient"),
     "engine inertia": _scaled_parameter("engine.inertia"),
     "governor droop": _scaled_parameter("engine.governor_droop"),
     "pressure-plate mass": _scaled_parameter("thermal.plate_mass"),

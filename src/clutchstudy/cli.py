@@ -2,10 +2,13 @@
 
 Exit codes: 0 success; 1 a book build failed; 2 invalid input (the message
 names the field or option); 3 no sound answer: the vehicle cannot launch
-(stall or no synchronisation), or the model's answer is not sound (its
-status says why); 130 interrupted (Ctrl-C).  A sound launch that exceeds a
-physical limit (adhesion, shaft stress, jerk, engine speed) exits 0 with one
-warning line per limit on stderr.  Expected failures print one message on
+(static physics, stall or no synchronisation), or the launch is not one a
+truck makes (its status names the physical check it fails); 4 a sweep with
+rows the model has no answer for, for numerical reasons (a sweep's physical
+refusals are rows with their status, and exit 0); 130 interrupted (Ctrl-C).
+A sound launch that exceeds a comfort or thermal limit (jerk, engine
+overspeed, plate temperature) exits 0 with one warning line per limit on
+stderr.  Expected failures print one message on
 stderr, never a traceback.  Options are checked like vehicle-file values,
 and output paths before anything runs.  Standard output that cannot be
 written (a closed pipe, a full disk) is exit 2; SIGTERM is exit 143, its
@@ -36,7 +39,8 @@ from pathlib import Path
 
 from .outputs import OutputError, check_distinct, check_output, write_atomically, writes_begun
 
-EXIT_OK, EXIT_BUILD, EXIT_INVALID, EXIT_LAUNCH, EXIT_INTERRUPTED, EXIT_TERMINATED = 0, 1, 2, 3, 130, 143
+EXIT_OK, EXIT_BUILD, EXIT_INVALID, EXIT_LAUNCH, EXIT_NUMERICAL, EXIT_INTERRUPTED, EXIT_TERMINATED = \
+    0, 1, 2, 3, 4, 130, 143
 
 #: Largest duty cycle run from the command line: drive-offs, and seconds between them
 #: (an hour apart the clutch is cold; the history keeps one sample per second).
@@ -48,6 +52,10 @@ MAX_REPEATS, MAX_JOBS = 1000, 64
 
 class UsageError(ValueError):
     """Command-line input that is not valid (exit 2)."""
+
+
+class NumericalFailure(RuntimeError):
+    """Sweep rows the model has no answer for, for numerical reasons (exit 4)."""
 
 
 class Terminated(BaseException):
@@ -247,7 +255,7 @@ def _sweep_progress(done, total):
 
 
 def cmd_sweep(args):
-    from .driveoff import UnsoundResult
+    from .driveoff import NUMERICAL_STATUSES
     from .sweep import SweepError, check_grid, parse_axis, parse_profiles, run_sweep, status_counts
     try:
         axes = [parse_axis(text) for text in args.vary]
@@ -273,10 +281,10 @@ def cmd_sweep(args):
         print(table.to_csv(index=False), end="")
     print(f"clutchstudy sweep: {len(table)} drive-offs: " + ", ".join(f"{k} {v}" for k, v in counts.items()),
           file=sys.stderr)
-    unsound = int((~table["sound"]).sum())
-    if unsound:
-        raise UnsoundResult(f"{unsound} of {len(table)} drive-offs have no sound answer (see the status column)",
-                            "sweep")
+    numerical = int(table["status"].isin(NUMERICAL_STATUSES).sum())
+    if numerical:
+        raise NumericalFailure(f"{numerical} of {len(table)} drive-offs have no answer for numerical reasons "
+                               f"({', '.join(NUMERICAL_STATUSES)}; see the status column)")
 
 
 def cmd_bench(args):
@@ -444,6 +452,7 @@ EXPECTED_FAILURES = (
     ("clutchstudy.calibration", "CalibrationError", EXIT_INVALID, "invalid input: "),
     ("clutchstudy.driveoff", "LaunchError", EXIT_LAUNCH, "the vehicle cannot launch: "),
     ("clutchstudy.driveoff", "UnsoundResult", EXIT_LAUNCH, "not sound: "),
+    ("clutchstudy.cli", "NumericalFailure", EXIT_NUMERICAL, "no answer: "),
     ("clutchstudy.book", "BookBuildError", EXIT_BUILD, ""),
 )
 

@@ -105,6 +105,8 @@ PHYSICAL_LIMITS = {"wheel_spin": "traction_over_adhesion", "shaft_overload": "dr
 
 #: What a drive-off result is (``DriveOffResult.status``), the closed set.
 STATUSES = {**SEARCH_STATUSES, **HOLD_STATUSES, **PHYSICAL_STATUSES}
+#: Statuses with which the model gives no answer for numerical reasons (not a physical refusal).
+NUMERICAL_STATUSES = ("no_fixed_point", "not_converged")
 #: Statuses whose numbers are a sound answer of the model: a launch a truck makes.
 SOUND_STATUSES = ("fixed_point", "release_limited", "lock_boundary", "imposed_zone", *HOLD_STATUSES)
 

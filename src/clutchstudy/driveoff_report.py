@@ -18,6 +18,7 @@ from scipy.optimize import brentq
 
 from . import pedal
 from .driveoff import simulate_driveoff
+from .integrator import OUT
 from .paperdata import deviation_percent, load_figures, load_table1
 from .parameters import VehicleSpec
 from .plots import MEASURED_COLOUR, MODEL_COLOURS, RAD_S_TO_RPM
@@ -100,6 +101,21 @@ REGIME_WORDS = {
     "imposed_zone": "an imposed zone",
     "no_fixed_point": "no fixed point",
     "not_converged": "not converged",
+    "acceleration_limited": "a fixed point held at the launch acceleration",
+    "adhesion_limited": "a fixed point held at the adhesion",
+    "engine_limited": "a fixed point held at the engine's torque",
+    "standstill_lock": "a lock with the truck standing",
+    "wheel_spin": "wheel spin",
+    "shaft_overload": "shaft overload",
+    "engine_below_idle": "the engine below idle",
+}
+
+#: What the driver's hold of each hold status is, as a page names it.
+HOLD_WORDS = {
+    "acceleration_limited": "the torque of the largest launch acceleration the driver accepts "
+                            "(driver.launch_acceleration)",
+    "adhesion_limited": "the torque the driven axles' adhesion transmits",
+    "engine_limited": "the most the engine sustains above its idle speed",
 }
 
 
@@ -114,6 +130,10 @@ def regime_claim(result) -> str:
     head = f"profile {result.profile} ({REGIME_WORDS[result.status]})"
     if result.status == "fixed_point":
         return f"{head}: its zone lasts as long as the slip it produces, {result.slip_time:.2f} s"
+    if result.status in HOLD_WORDS:
+        held = result.simulation.summary[OUT["hold_time_s"]]
+        return (f"{head}: its zone lasts as long as the slip it produces, {result.slip_time:.2f} s, and for "
+                f"{held:.2f} s of it the driver held the slipping clutch at {HOLD_WORDS[result.status]}")
     if result.status == "release_limited":
         from .report import source_entry
 
@@ -133,7 +153,8 @@ def capitalised(text: str) -> str:
 def regime_consequence(results) -> str:
     """What the profiles' regimes mean for their slip times against the paper's (one or two sentences)."""
     limited = [r.profile for r in results if r.status == "release_limited"]
-    fixed = [r.profile for r in results if r.status == "fixed_point"]
+    fixed = [r.profile for r in results if r.status == "fixed_point" or r.status in HOLD_WORDS]
+    held = [r for r in results if r.status in HOLD_WORDS]
     sentences = []
     if fixed:
         names = " and ".join(f"profile {p}" for p in fixed)
@@ -141,6 +162,12 @@ def regime_consequence(results) -> str:
                          "shape: a slow-start pedal needs a longer zone to synchronise, a fast-start pedal a "
                          "shorter one, so nearly equal slip times for all three could only come from profiles that "
                          "differ slightly")
+    if held:
+        shares = ", ".join(f"{100 * r.simulation.summary[OUT['hold_time_s']] / r.slip_time:.0f} % of profile "
+                           f"{r.profile}'s" for r in held)
+        sentences.append(f"The driver's torque hold carried {shares} slip: where it holds, the clutch torque is the "
+                         "hold's, whatever the pedal's schedule, and the profiles differ only in how soon they "
+                         "reach it")
     if limited:
         names = " and ".join(f"profile {p}" for p in limited)
         zones = "The zone of" if len(limited) == 1 else "The zones of"

@@ -152,6 +152,9 @@ def parameter_table(vehicle_file) -> pd.DataFrame:
         elif field.default_from is not None:
             value, unit = f"= {field.default_from}", ""
             status, cite, note = "default", "", f"not in the file: takes the value of {field.default_from}"
+        elif field.kind in ("quantity", "number"):
+            value, unit = f"{field.default:g}", field.unit
+            status, cite, note = "default", "", "not in the file: the schema's default"
         else:
             value, unit, status, cite, note = "", "", "default", "", "not in the file"
         calibrated = key in vehicle.calibrated or status == "calibrated"

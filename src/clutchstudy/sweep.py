@@ -17,6 +17,7 @@ import numpy as np
 import pandas as pd
 
 from .batch import batch_driveoffs
+from .driveoff import MINIMUM_LOCK_SPEED_RATIO, PHYSICAL_STATUSES
 from .units import QuantityError
 from .vehicle import SCHEMA, Field, validate_value, vehicle_value, with_values
 
@@ -240,11 +241,10 @@ def status_counts(table: pd.DataFrame) -> dict:
     return {str(k): int(v) for k, v in table["status"].value_counts().items()}
 
 
-#: A sound sweep's floor on the slip time, s, and on the lock speed ratio: below them a "launch"
-#: is the spin-up of the input shaft against a clamped clutch, not a truck moving off.
+#: A sound sweep's floor on the slip time, s: below it a "launch" is the spin-up of the input shaft
+#: against a clamped clutch, not a truck moving off (the lock speed ratio's floor is the drive-off's own,
+#: :data:`clutchstudy.driveoff.MINIMUM_LOCK_SPEED_RATIO`).
 MINIMUM_SLIP_TIME = 0.3
-#: The floor on the lock speed ratio (see :data:`MINIMUM_SLIP_TIME`).
-MINIMUM_LOCK_SPEED_RATIO = 0.3
 #: Relative fall of the specific energy along a grid line still counted as non-decreasing.
 MONOTONIC_TOLERANCE = 1e-3
 #: A step of the specific energy along a grid line is a cliff when it exceeds this many times the larger
@@ -257,7 +257,8 @@ CLIFF_ALLOWANCE = 0.01
 def grid_problems(table: pd.DataFrame, along, quantity: str = "specific_energy_J_per_cm2") -> list:
     """What makes a sweep's results unsound as a whole, one dict per problem (empty: none).
 
-    Every row must be sound, with a slip time of at least
+    Every row must be sound or refused for a named physical reason
+    (:data:`clutchstudy.driveoff.PHYSICAL_STATUSES`, ``cannot_launch``); a sound row needs a slip time of at least
     :data:`MINIMUM_SLIP_TIME` and a lock speed ratio of at least
     :data:`MINIMUM_LOCK_SPEED_RATIO`; along every grid line of each column
     in ``along`` (the other varied columns and the profile held) ``quantity``
@@ -267,7 +268,8 @@ def grid_problems(table: pd.DataFrame, along, quantity: str = "specific_energy_J
     """
     problems = []
     keys = list(along) + ["profile"]
-    for reason, bad in (("not sound", ~table["sound"].astype(bool)),
+    named = table["status"].isin([*PHYSICAL_STATUSES, "cannot_launch"])
+    for reason, bad in (("not sound, and not refused for a physical reason", ~table["sound"].astype(bool) & ~named),
                         (f"slip time below {MINIMUM_SLIP_TIME} s", table["slip_time_s"] < MINIMUM_SLIP_TIME),
                         (f"lock speed ratio below {MINIMUM_LOCK_SPEED_RATIO}",
                          table["lock_speed_ratio"] < MINIMUM_LOCK_SPEED_RATIO)):

@@ -458,7 +458,7 @@ _THERMAL_PARTS = {
                 "paper, Eq. 34"),
 }
 #: The reference truck's conductances, the template's examples.
-_REFERENCE_CONDUCTANCE = {"plate": "26.2954 W/K", "flywheel": "30 W/K", "housing": "30 W/K"}
+_REFERENCE_CONDUCTANCE = {"plate": "26.2952 W/K", "flywheel": "30 W/K", "housing": "30 W/K"}
 _CONDUCTANCE_PATH = {"plate": "plate to housing", "flywheel": "flywheel to housing",
                      "housing": "housing to ambient air"}
 

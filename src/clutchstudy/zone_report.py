@@ -11,14 +11,17 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from .driveoff import LaunchError, simulate, simulate_driveoff
+from .driveoff import HOLD_STATUSES, LaunchError, simulate, simulate_driveoff
 from .model import build_model
 from .pedal import PROFILES
 from .vehicle import with_values
 
 #: Colours of the statuses on the regime map (colour-blind-safe Okabe-Ito).
-STATUS_COLOURS = {"fixed_point": "#0072B2", "release_limited": "#E69F00", "lock_boundary": "#009E73",
-                  "no_fixed_point": "#D55E00", "not_converged": "#CC79A7", "cannot launch": "#000000"}
+STATUS_COLOURS = {"fixed_point": "#0072B2", "acceleration_limited": "#56B4E9", "adhesion_limited": "#009E73",
+                  "engine_limited": "#F0E442", "release_limited": "#E69F00", "lock_boundary": "#999999",
+                  "no_fixed_point": "#D55E00", "not_converged": "#CC79A7", "standstill_lock": "#882255",
+                  "wheel_spin": "#AA4499", "shaft_overload": "#661100", "engine_below_idle": "#332288",
+                  "imposed_zone": "#44AA99", "cannot launch": "#000000"}
 
 
 def slip_time_map(vehicle, profile, zones) -> pd.DataFrame:
@@ -52,7 +55,7 @@ def zone_feedback(vehicle, profile, relative_step=0.01) -> dict:
     """
     result = simulate_driveoff(vehicle, profile)
     zone = result.zone_duration
-    if result.status != "fixed_point":
+    if result.status not in ("fixed_point", *HOLD_STATUSES):
         return {"status": result.status, "zone_s": zone, "slope": float("nan"), "gain": 1.0}
     model = build_model(vehicle)
     step = relative_step * zone
@@ -95,7 +98,8 @@ def plot_slip_time_maps(maps: dict, minimum_release: float):
         top = float(np.nanmax([frame["zone_s"].max(), frame["slip_time_s"].max()]))
         ax.plot([0, top], [0, top], color="0.6", lw=1, ls="--", label="s = τ (zone equals slip)")
         ax.plot(frame["zone_s"], frame["slip_time_s"], color="#0072B2", lw=1.8, label="calculated slip time s(τ)")
-        ax.axvline(minimum_release, color="#E69F00", lw=1, ls=":", label="shortest release τ_min")
+        if minimum_release > 0:  # only where the vehicle file sets one, as an override
+            ax.axvline(minimum_release, color="#E69F00", lw=1, ls=":", label="shortest release τ_min")
         ax.plot([result.zone_duration], [result.slip_time], "o", color="#D55E00", ms=7,
                 label=f"driver's zone ({result.status.replace('_', ' ')})")
         ax.set_title(name, fontsize=10)

@@ -8,7 +8,7 @@ provenance: 'Fig. 15 of Akkurt, Anlas & Bedir (2018) reproduces the life curve o
 power_unit: W/cm^2
 life_unit: h
 points:
-- - 1.8983388773190346
+- - 1.8983290840561213
   - 53.9
-- - 7.628980919514599
+- - 7.628960446884099
   - 0.23875
