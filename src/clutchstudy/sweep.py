@@ -260,7 +260,7 @@ def grid_problems(table: pd.DataFrame, along, quantity: str = "specific_energy_J
     Every row must be sound or refused for a named physical reason
     (:data:`clutchstudy.driveoff.PHYSICAL_STATUSES`, ``cannot_launch``); a sound row needs a slip time of at least
     :data:`MINIMUM_SLIP_TIME` and a lock speed ratio of at least
-    :data:`MINIMUM_LOCK_SPEED_RATIO`; along every grid line of each column
+    :data:`clutchstudy.driveoff.MINIMUM_LOCK_SPEED_RATIO`; along every grid line of each column
     in ``along`` (the other varied columns and the profile held) ``quantity``
     must not fall by more than :data:`MONOTONIC_TOLERANCE` relative, nor
     step by more than :data:`CLIFF_FACTOR` times its neighbouring steps
