@@ -27,6 +27,7 @@ import re
 import pytest
 from bs4 import BeautifulSoup
 
+from clutchstudy.driveoff import HOLD_STATUSES
 from clutchstudy.driveoff_report import REGIME_WORDS
 
 PAGES = [f"book/{name}.html" for name in (
@@ -38,7 +39,9 @@ PAGES = [f"book/{name}.html" for name in (
 CLAIM = re.compile(r"[Pp]rofile (\d) \((" + "|".join(map(re.escape, REGIME_WORDS.values())) + r")\)")
 
 #: Words that call a launch's regime, and the status they claim.
-LOOSE = {"fixed point": "fixed_point", "release-limited": "release_limited", "release limited": "release_limited"}
+#: A fixed point at which the driver's hold bound is still the fixed point (the release spans the slip).
+LOOSE = {"fixed point": ("fixed_point", *HOLD_STATUSES), "release-limited": ("release_limited",),
+         "release limited": ("release_limited",)}
 
 #: Sentences that call a number a calibration target (not "no calibration target", not the explanation of the term).
 TARGET_CLAIM = re.compile(r"\b(?:is|are) (?:a |its |their )?\**calibration targets?\b|calibration targets within")
@@ -104,7 +107,7 @@ def block_problems(page, block: str, statuses: dict) -> list[str]:
             before = [m for m in MENTION.finditer(spoken) if m.start() < regime.start()]
             profiles = mentioned(before[-1]) if before else last
             for profile in profiles:
-                if statuses[profile] != LOOSE[regime.group(0)]:
+                if statuses[profile] not in LOOSE[regime.group(0)]:
                     problems.append(f"{page}: profile {profile} is {statuses[profile]}, the page calls it "
                                     f"{regime.group(0)!r}: {sentence[:200]}")
         found = list(MENTION.finditer(spoken))
