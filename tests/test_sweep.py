@@ -5,7 +5,7 @@ import pytest
 
 from clutchstudy.batch import batch_driveoffs
 from clutchstudy.calibration import with_parameters
-from clutchstudy.cli import EXIT_INVALID, EXIT_LAUNCH, EXIT_OK, main
+from clutchstudy.cli import EXIT_INVALID, EXIT_NUMERICAL, EXIT_OK, main
 from clutchstudy.sweep import (
     OUTPUT_COLUMNS,
     SweepError,
@@ -76,9 +76,11 @@ def test_csv_one_row_per_member_in_si(tmp_path, capsys, truck):
                  "--profile", "1,3", "--csv", str(out)])
     assert code == EXIT_OK
     table = pd.read_csv(out)
-    assert list(table.columns) == ["vehicle.mass_kg", "road.grade", *OUTPUT_COLUMNS]
+    assert list(table.columns) == ["vehicle.mass_kg", "road.grade", "vehicle.mass_t", "road.grade_percent",
+                                   *OUTPUT_COLUMNS]
     assert len(table) == 2 * 2 * 2
     assert sorted(set(table["vehicle.mass_kg"])) == [30e3, 50e3] and sorted(set(table["road.grade"])) == [0.04, 0.12]
+    assert sorted(set(table["vehicle.mass_t"])) == [30, 50] and sorted(set(table["road.grade_percent"])) == [4, 12]
     assert list(table["profile"]) == [1, 3] * 4
     # Each row is the batch's drive-off of that vehicle.
     row = table.iloc[-1]
@@ -105,16 +107,39 @@ def test_bad_input_exits_2_and_leaves_the_output_alone(tmp_path, capsys):
     assert code == EXIT_INVALID and "does not exist" in capsys.readouterr().err
 
 
-def test_unsound_rows_exit_3_after_writing(tmp_path, capsys):
-    """On a 50 % grade the truck cannot launch: the rows say so, the CSV is written, the exit is 3."""
+def test_physical_refusals_are_rows_and_exit_0(tmp_path, capsys):
+    """On a 50 % grade the truck cannot launch: the row says so and why, the CSV is written, the exit is 0;
+    the values are in the units typed as well as in SI."""
     out = tmp_path / "sweep.csv"
     code = main(["sweep", "--vehicle", REFERENCE, "--vary", "road.grade=12%:50%:2", "--profile", "1",
                  "--csv", str(out)])
     err = capsys.readouterr().err
-    assert code == EXIT_LAUNCH
-    table = pd.read_csv(out)
+    assert code == EXIT_OK
+    table = pd.read_csv(out, keep_default_na=False)
     assert list(table["sound"]) == [True, False] and table["status"].iloc[1] == "cannot_launch"
-    assert "1 of 2 drive-offs" in err and "cannot_launch 1" in err
+    assert "more than the driven axles' adhesion transmits" in table["error"].iloc[1] and table["error"].iloc[0] == ""
+    assert list(table["road.grade_percent"]) == [12.0, 50.0] and list(table["road.grade"]) == [0.12, 0.5]
+    assert "cannot_launch 1" in err
+
+
+def test_numerical_failures_exit_4_after_writing(tmp_path, capsys, monkeypatch):
+    """A row the model has no answer for, for numerical reasons, is the distinct exit 4; the CSV is written."""
+    from clutchstudy import sweep
+
+    real = sweep.run_sweep
+
+    def unsettled(*args, **kwargs):
+        table = real(*args, **kwargs)
+        table.loc[0, ["status", "sound"]] = ["not_converged", False]
+        return table
+
+    monkeypatch.setattr(sweep, "run_sweep", unsettled)
+    out = tmp_path / "sweep.csv"
+    code = main(["sweep", "--vehicle", REFERENCE, "--vary", "vehicle.mass=40t:41t:2", "--profile", "1",
+                 "--csv", str(out)])
+    assert code == EXIT_NUMERICAL and "1 of 2 drive-offs have no answer for numerical reasons" in \
+        capsys.readouterr().err
+    assert list(pd.read_csv(out)["status"])[0] == "not_converged"
 
 
 def test_json_carries_rows_and_counts(capsys):

@@ -76,8 +76,9 @@ SEARCH_STATUSES = {
     "lock_boundary": "the slip time jumps across the zone: the lasting lock holds for this zone and breaks "
                      "for a slightly shorter one; the zone is the longest that has not locked before it ends",
     "imposed_zone": "the modulation zone was imposed (not solved for)",
-    "no_fixed_point": "no modulation zone up to the longest considered lets the clutch lock before the zone "
-                      "ends: the driver's zone is undefined",
+    "no_fixed_point": "the clutch still slips when even the longest release considered (MAX_ZONE, 30 s) ends: "
+                      "the torque the driver may let it carry leaves too little above the road load, and a launch "
+                      "that slow is no launch a driver makes",
     "not_converged": "the zone search did not settle within its iteration limit",
 }
 #: A fixed point at which the driver's hold bound, named for the constraint that decided the hold
@@ -105,8 +106,9 @@ PHYSICAL_LIMITS = {"wheel_spin": "traction_over_adhesion", "shaft_overload": "dr
 
 #: What a drive-off result is (``DriveOffResult.status``), the closed set.
 STATUSES = {**SEARCH_STATUSES, **HOLD_STATUSES, **PHYSICAL_STATUSES}
-#: Statuses with which the model gives no answer for numerical reasons (not a physical refusal).
-NUMERICAL_STATUSES = ("no_fixed_point", "not_converged")
+#: Statuses with which the model gives no answer for numerical reasons (every other status that is not
+#: sound is a physical verdict).
+NUMERICAL_STATUSES = ("not_converged",)
 #: Statuses whose numbers are a sound answer of the model: a launch a truck makes.
 SOUND_STATUSES = ("fixed_point", "release_limited", "lock_boundary", "imposed_zone", *HOLD_STATUSES)
 

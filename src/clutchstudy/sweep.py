@@ -16,9 +16,9 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from .batch import batch_driveoffs
-from .driveoff import MINIMUM_LOCK_SPEED_RATIO, PHYSICAL_STATUSES
-from .units import QuantityError
+from .batch import RESULT_COLUMNS, batch_driveoffs
+from .driveoff import MINIMUM_LOCK_SPEED_RATIO, NUMERICAL_STATUSES
+from .units import QuantityError, convert
 from .vehicle import SCHEMA, Field, validate_value, vehicle_value, with_values
 
 #: Members integrated per batch call: progress is reported between calls.
@@ -28,9 +28,10 @@ BLOCK = 3000
 #: machine and under 1 GB of memory (the vehicles of the grid, the batch's arrays and the table).
 MAX_MEMBERS = 100_000
 
-#: Columns of a sweep's table after the varied values (see :func:`run_sweep`).
-OUTPUT_COLUMNS = ("profile", "status", "sound", "slip_time_s", "specific_energy_J_per_cm2", "lock_speed_ratio",
-                  "peak_traction_over_adhesion")
+#: Columns of a sweep's table after the varied values (see :func:`run_sweep`): every result column of
+#: the batch (its limits, the status that names what decided or what failed, the failure text) but its
+#: search counters.
+OUTPUT_COLUMNS = tuple(c for c in RESULT_COLUMNS if c not in ("iterations", "presolve_iterations"))
 
 #: Vehicle-file values a sweep can vary: every number, with or without a unit.
 SWEEPABLE = tuple(key for key, entry in SCHEMA.items()
@@ -47,20 +48,33 @@ class Axis:
 
     key: str  #: dotted vehicle-file key, e.g. "vehicle.mass"
     values: np.ndarray  #: SI
+    typed_unit: str = ""  #: the unit START was written in ("t", "%", "rpm"), "" for none
 
     @property
     def column(self) -> str:
         """The column of the table: the key with its SI unit, e.g. ``vehicle.mass_kg``."""
         return column_name(self.key)
 
+    @property
+    def typed_column(self):
+        """The column of the values in the unit the user typed (``vehicle.mass_t``), or None where that is
+        the SI unit, none, or not a plain change of unit (an angle read as a slope's tangent)."""
+        si = SCHEMA[self.key].unit
+        if not self.typed_unit or self.typed_unit == si or (SCHEMA[self.key].slope and self.typed_unit != "%"):
+            return None
+        return f"{self.key}_{_unit_slug(self.typed_unit)}"
+
+
+def _unit_slug(unit: str) -> str:
+    """A unit as part of a column name: ``kg``, ``rad_per_s``, ``percent``, ``m_per_s2``."""
+    return ("percent" if unit == "%" else
+            unit.replace("(", "").replace(")", "").replace("^", "").replace("*", "_").replace("/", "_per_"))
+
 
 def column_name(key: str) -> str:
     """``key`` with its SI unit appended (``vehicle.mass_kg``, ``driver.launch_speed_rad_per_s``), a number bare."""
     unit = SCHEMA[key].unit
-    if not unit:
-        return key
-    slug = unit.replace("(", "").replace(")", "").replace("^", "").replace("*", "_").replace("/", "_per_")
-    return f"{key}_{slug}"
+    return f"{key}_{_unit_slug(unit)}" if unit else key
 
 
 _AXIS = re.compile(r"^\s*([A-Za-z0-9_.]+)\s*=(.*)$")
@@ -96,7 +110,12 @@ def parse_axis(text: str) -> Axis:
                          f"{entry.expected()} and N a whole number of values")
     start, stop = (_quantity(key, part) for part in parts[:2])
     count = _count(key, parts[2], start == stop)
-    return Axis(key, np.linspace(start, stop, count))
+    typed = _NUMBER.match(parts[0]).group(1).strip()
+    return Axis(key, np.linspace(start, stop, count), typed)
+
+
+#: A number as START is written, and the unit after it.
+_NUMBER = re.compile(r"\s*[-+0-9.eE]*\s*(.*)")
 
 
 def _quantity(key, text):
@@ -209,11 +228,13 @@ def run_sweep(vehicle, axes, profiles, progress=None) -> pd.DataFrame:
     -------
     pandas.DataFrame
         One row per member (grid point x profile, the profiles fastest):
-        the varied values in SI (:attr:`Axis.column`), then
-        :data:`OUTPUT_COLUMNS`: ``profile``, ``status``, ``sound``,
-        ``slip_time_s``, ``specific_energy_J_per_cm2``, ``lock_speed_ratio``
-        (vehicle speed at the lasting lock over the speed the engine speed
-        implies through the gears) and ``peak_traction_over_adhesion``.
+        the varied values in SI (:attr:`Axis.column`) and, where the user
+        typed another unit, in that unit too (:attr:`Axis.typed_column`),
+        then :data:`OUTPUT_COLUMNS`, the batch's result columns
+        (:func:`clutchstudy.batch.batch_driveoffs`): ``status`` (what decided
+        the launch, or the physical check it fails), ``sound``, the zone,
+        slip time and energies, ``lock_speed_ratio``, every physical limit,
+        ``limits_exceeded`` and ``error`` (why a launch is refused).
 
     Raises
     ------
@@ -233,6 +254,10 @@ def run_sweep(vehicle, axes, profiles, progress=None) -> pd.DataFrame:
     results = pd.concat(pieces, ignore_index=True)
     grid = pd.DataFrame(np.repeat(np.array(points, dtype=float).reshape(len(points), len(axes)), len(profiles),
                                   axis=0), columns=[a.column for a in axes])
+    for axis in axes:
+        if axis.typed_column:
+            grid[axis.typed_column] = convert(grid[axis.column].to_numpy(), SCHEMA[axis.key].unit, axis.typed_unit,
+                                              axis.key)
     return pd.concat([grid, results[list(OUTPUT_COLUMNS)]], axis=1)
 
 
@@ -257,8 +282,8 @@ CLIFF_ALLOWANCE = 0.01
 def grid_problems(table: pd.DataFrame, along, quantity: str = "specific_energy_J_per_cm2") -> list:
     """What makes a sweep's results unsound as a whole, one dict per problem (empty: none).
 
-    Every row must be sound or refused for a named physical reason
-    (:data:`clutchstudy.driveoff.PHYSICAL_STATUSES`, ``cannot_launch``); a sound row needs a slip time of at least
+    Every row must be sound or refused for a named physical reason (any
+    status but :data:`clutchstudy.driveoff.NUMERICAL_STATUSES`); a sound row needs a slip time of at least
     :data:`MINIMUM_SLIP_TIME` and a lock speed ratio of at least
     :data:`clutchstudy.driveoff.MINIMUM_LOCK_SPEED_RATIO`; along every grid line of each column
     in ``along`` (the other varied columns and the profile held) ``quantity``
@@ -268,8 +293,7 @@ def grid_problems(table: pd.DataFrame, along, quantity: str = "specific_energy_J
     """
     problems = []
     keys = list(along) + ["profile"]
-    named = table["status"].isin([*PHYSICAL_STATUSES, "cannot_launch"])
-    for reason, bad in (("not sound, and not refused for a physical reason", ~table["sound"].astype(bool) & ~named),
+    for reason, bad in (("no answer for numerical reasons", table["status"].isin(NUMERICAL_STATUSES)),
                         (f"slip time below {MINIMUM_SLIP_TIME} s", table["slip_time_s"] < MINIMUM_SLIP_TIME),
                         (f"lock speed ratio below {MINIMUM_LOCK_SPEED_RATIO}",
                          table["lock_speed_ratio"] < MINIMUM_LOCK_SPEED_RATIO)):
