@@ -267,10 +267,8 @@ def test_release_search_classifies_every_map():
 def test_stall_is_reported(truck):
     """A driver who lets a grabby clutch take all its schedule gives (no torque hold) stalls the engine."""
     grabby = replace(replace(truck, "clutch", friction_coefficient=0.9), "driver", modulation_end_travel=1.0e-3)
-    model = build_model(grabby)
-    model.__dict__["kernel"] = model.kernel._replace(torque_hold=np.array([np.inf]))
     with pytest.raises(LaunchError) as info:
-        simulate(model, 1, 0.2)
+        simulate(build_model(grabby), 1, 0.2, torque_hold=np.inf)
     assert info.value.kind == "stall" and "stalls" in str(info.value)
 
 

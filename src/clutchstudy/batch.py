@@ -509,10 +509,7 @@ def _limit_columns(values, n):
     a launch that fails has none)."""
     exceeded = [[] for _ in range(n)]
     for name, (value, limit) in values.items():
-        value, limit = np.broadcast_to(value, n), np.broadcast_to(limit, n)
-        with np.errstate(invalid="ignore"):
-            outside = value > limit if limits.LIMITS[name][3] else value < limit
-        for i in np.flatnonzero(outside):
+        for i in np.flatnonzero(np.broadcast_to(limits.exceeds(name, value, limit), n)):
             exceeded[i].append(name)
     columns = {column: np.broadcast_to(values[name][0], n).astype(float) for column, name in LIMIT_COLUMNS.items()}
     return columns, np.array([" ".join(e) for e in exceeded], dtype=object)

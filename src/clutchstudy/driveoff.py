@@ -161,9 +161,7 @@ def launch_status(search_status, hold_time, deciding, limit_values, lock_speed_r
     computed = np.isin(status, SOUND_STATUSES)
     failed = {"standstill_lock": ~(lock_ratio >= MINIMUM_LOCK_SPEED_RATIO)}
     for name, limit in PHYSICAL_LIMITS.items():
-        value, bound = (np.broadcast_to(np.asarray(a, dtype=float), status.shape) for a in limit_values[limit])
-        with np.errstate(invalid="ignore"):
-            failed[name] = value > bound if limits.LIMITS[limit][3] else value < bound
+        failed[name] = np.broadcast_to(limits.exceeds(limit, *limit_values[limit]), status.shape)
     undecided = computed.copy()
     for name in PHYSICAL_STATUSES:
         hit = undecided & failed[name]

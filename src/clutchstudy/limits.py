@@ -113,6 +113,14 @@ LIMITS = {
 TYPESET_UNITS = {"m/s^3": "m/s³", "degC": "°C"}
 
 
+def exceeds(name, value, limit):
+    """Whether ``value`` lies beyond ``limit`` for the limit ``name`` of :data:`LIMITS` (above an upper
+    bound, below a lower one); arrays give arrays, NaN (a launch that failed) exceeds nothing."""
+    value, limit = np.asarray(value, dtype=float), np.asarray(limit, dtype=float)
+    with np.errstate(invalid="ignore"):
+        return value > limit if LIMITS[name][3] else value < limit
+
+
 def launch_values(vehicle, reduced, summary) -> dict:
     """Each limit of a launch as (value, limit), in the units of :data:`LIMITS`.
 
