@@ -6,6 +6,7 @@ import pytest
 from clutchstudy.batch import batch_driveoffs
 from clutchstudy.calibration import with_parameters
 from clutchstudy.cli import EXIT_INVALID, EXIT_NUMERICAL, EXIT_OK, main
+from clutchstudy.driveoff import MINIMUM_LOCK_SPEED_RATIO, PHYSICAL_LIMITS
 from clutchstudy.sweep import (
     OUTPUT_COLUMNS,
     SweepError,
@@ -164,20 +165,33 @@ def test_grid_problems_finds_a_fall_and_a_cliff():
     assert len(grid_problems(spun, ["m"])) == 2
 
 
-# The issue's acceptance (the full grids, 101 x 41 and 45 x 41, are run for the record, see the issue):
-# in CI a 21 x 11 grid of the same ranges.
+# The acceptance of a map: a 21 x 11 grid over each truck's range of mass and 0-20 % grade, the three
+# profiles, and the statuses each truck's grid may show besides sound ones (the medium truck's 55 mm
+# half-shafts cannot take its 28.9-30 t, far above its 18 t, up 20 %).
 ACCEPTANCE = {
-    "reference": (REFERENCE, "vehicle.mass=10t:60t:21"),
-    "medium": (MEDIUM, "vehicle.mass=8t:30t:21"),
+    "reference": (REFERENCE, "vehicle.mass=10t:60t:21", set()),
+    "medium": (MEDIUM, "vehicle.mass=8t:30t:21", {"shaft_overload"}),
 }
 
 
-@pytest.mark.parametrize("vehicle_file, mass_axis", list(ACCEPTANCE.values()), ids=list(ACCEPTANCE))
-def test_sweep_acceptance(vehicle_file, mass_axis):
-    """Every row sound, no slip time below 0.3 s or lock speed ratio below 0.3, energy non-decreasing in
-    mass and grade along every grid line (0.1 %), and no cliff."""
+@pytest.mark.parametrize("vehicle_file, mass_axis, verdicts", list(ACCEPTANCE.values()), ids=list(ACCEPTANCE))
+def test_sweep_acceptance(vehicle_file, mass_axis, verdicts):
+    """Every row sound, or named for the physical check it fails (and fails it); every sound row a launch a
+    truck makes (traction within adhesion, a lock with the truck moving, shafts below their allowable, the
+    engine above idle); no slip time below 0.3 s, energy non-decreasing in mass and grade along every grid
+    line (0.1 %), and no cliff."""
+    vehicle = load_vehicle(vehicle_file)
     axes = [parse_axis(mass_axis), parse_axis("road.grade=0%:20%:11")]
-    table = run_sweep(load_vehicle(vehicle_file), axes, [1, 2, 3])
+    table = run_sweep(vehicle, axes, [1, 2, 3])
     assert len(table) == 21 * 11 * 3
+    unsound = table[~table["sound"]]
+    assert set(unsound["status"]) <= verdicts
+    for status, limit in PHYSICAL_LIMITS.items():
+        assert unsound.loc[unsound["status"] == status, "limits_exceeded"].str.contains(limit).all()
+    sound = table[table["sound"]]
+    assert (sound["peak_traction_over_adhesion"] <= 1.0).all()
+    assert (sound["lock_speed_ratio"] >= MINIMUM_LOCK_SPEED_RATIO).all()
+    assert (sound["peak_drive_shaft_shear_stress_MPa"] <= vehicle.driveline.allowable_shear_stress / 1e6).all()
+    assert (sound["min_engine_speed_rpm"] >= vehicle.engine.idle_speed * 30 / np.pi).all()
     problems = grid_problems(table, [a.column for a in axes])
     assert problems == [], pd.DataFrame(problems).to_string()

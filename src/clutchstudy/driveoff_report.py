@@ -166,8 +166,7 @@ def regime_consequence(results) -> str:
         shares = ", ".join(f"{100 * r.simulation.summary[OUT['hold_time_s']] / r.slip_time:.0f} % of profile "
                            f"{r.profile}'s" for r in held)
         sentences.append(f"The driver's torque hold carried {shares} slip: where it holds, the clutch torque is the "
-                         "hold's, whatever the pedal's schedule, and the profiles differ only in how soon they "
-                         "reach it")
+                         "hold's, whatever the pedal's schedule")
     if limited:
         names = " and ".join(f"profile {p}" for p in limited)
         zones = "The zone of" if len(limited) == 1 else "The zones of"
