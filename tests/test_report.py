@@ -119,7 +119,7 @@ def test_statuses_become_admonitions_only_when_something_is_wrong():
     assert report.status_admonitions([]) == ""
     statuses = report.driveoff_statuses(_Result("no_fixed_point"), "profile 1 drive-off")
     assert [s.kind for s in statuses] == ["unsound"]
-    assert "no fixed point" in statuses[0].detail and "before the zone ends" in statuses[0].detail
+    assert "no fixed point" in statuses[0].detail and "still slips when even the longest release" in statuses[0].detail
     spin = Limit(1.2, 1.0, "", "peak tractive force over the driven axles' adhesion", "1, the adhesion")
     statuses += report.driveoff_statuses(_Result(limits={"traction_over_adhesion": spin}), "profile 2 drive-off")
     assert statuses[-1].kind == "limits" and "1.2" in statuses[-1].detail

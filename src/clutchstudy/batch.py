@@ -111,7 +111,7 @@ BATCH_STATUSES = {
                      "load (the member's ``error`` says which)",
 }
 
-#: The physical limits as result columns: column -> name in :func:`clutchstudy.limits.launch_limits`.
+#: The physical limits as result columns: column -> name in :data:`clutchstudy.limits.LIMITS`.
 LIMIT_COLUMNS = {
     "peak_traction_over_adhesion": "traction_over_adhesion",
     "peak_drive_shaft_shear_stress_MPa": "drive_shaft_shear_stress",

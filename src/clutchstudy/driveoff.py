@@ -158,11 +158,10 @@ def launch_status(search_status, hold_time, deciding, limit_values, lock_speed_r
                                                     (lock_speed_ratio, float)))
     held = (status == "fixed_point") & (hold_time > 0.0)
     status[held] = np.array([f"{name}_limited" for name in deciding[held]], dtype=object)
-    computed = np.isin(status, SOUND_STATUSES)
     failed = {"standstill_lock": ~(lock_ratio >= MINIMUM_LOCK_SPEED_RATIO)}
     for name, limit in PHYSICAL_LIMITS.items():
         failed[name] = np.broadcast_to(limits.exceeds(limit, *limit_values[limit]), status.shape)
-    undecided = computed.copy()
+    undecided = np.isin(status, SOUND_STATUSES)  # a launch without numbers has no physics to check
     for name in PHYSICAL_STATUSES:
         hit = undecided & failed[name]
         status[hit] = name
@@ -589,7 +588,7 @@ def simulate_driveoff(vehicle: VehicleSpec, profile: int, plate_temperature=None
     return DriveOffResult(vehicle=vehicle, profile=profile, slip_time=run.slip_time, energy=run.energy,
                           friction_area=model.friction_area, iterations=len(trace), status=status,
                           simulation=run, iteration_history=trace,
-                          limits=limits.launch_limits(vehicle, model, run.summary))
+                          limits=limits.as_limits(values))
 
 
 def require_sound(result: DriveOffResult) -> DriveOffResult:

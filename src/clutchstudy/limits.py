@@ -150,15 +150,11 @@ def launch_values(vehicle, reduced, summary) -> dict:
     }
 
 
-def launch_limits(vehicle, model, summary) -> dict:
-    """The limits of one launch from the kernel's summary (:data:`clutchstudy.integrator.OUT`).
-
-    Returns a dict name -> :class:`Limit`: ``traction_over_adhesion``,
-    ``drive_shaft_shear_stress``, ``jerk``, ``minimum_engine_speed``,
-    ``maximum_engine_speed`` and ``plate_temperature`` (:data:`LIMITS`).
-    """
-    return {name: Limit(float(value), float(limit), *LIMITS[name])
-            for name, (value, limit) in launch_values(vehicle, model.reduced, summary).items()}
+def as_limits(values: dict) -> dict:
+    """One launch's :func:`launch_values` as name -> :class:`Limit`: ``traction_over_adhesion``,
+    ``drive_shaft_shear_stress``, ``jerk``, ``minimum_engine_speed``, ``maximum_engine_speed`` and
+    ``plate_temperature`` (:data:`LIMITS`)."""
+    return {name: Limit(float(value), float(limit), *LIMITS[name]) for name, (value, limit) in values.items()}
 
 
 def limits_table(limits: dict) -> pd.DataFrame:
