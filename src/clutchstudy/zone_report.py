@@ -122,7 +122,7 @@ def plot_regimes(grid: pd.DataFrame):
         for status, part in frame.groupby("status"):
             ax.scatter(part["mass_kg"] / 1e3, part["grade"] * 100, s=36, marker="s",
                        color=STATUS_COLOURS.get(status, "0.5"), label=status.replace("_", " "))
-        ax.set_title(f"profile {profile}: {PROFILES[profile]}", fontsize=10)
+        ax.set_title(f"profile {profile}\n{PROFILES[profile]}", fontsize=10)
         ax.set_xlabel("vehicle mass (t)")
         ax.grid(alpha=0.3)
     np.atleast_1d(axes)[0].set_ylabel("grade (%)")
@@ -143,17 +143,18 @@ def plot_energy_lines(grid: pd.DataFrame, grades_shown, masses_shown):
         for grade in grades_shown:
             line = frame[np.isclose(frame["grade"], grade)].sort_values("mass_kg")
             axes[0, column].plot(line["mass_kg"] / 1e3, line["specific_energy_J_per_cm2"], marker=".",
-                                 label=f"{grade * 100:.0f} %")
+                                 label=f"grade {grade * 100:.0f} %")
         for mass in masses_shown:
             line = frame[np.isclose(frame["mass_kg"], mass)].sort_values("grade")
             axes[1, column].plot(line["grade"] * 100, line["specific_energy_J_per_cm2"], marker=".",
-                                 label=f"{mass / 1e3:.0f} t")
-        axes[0, column].set_title(f"profile {profile}: {PROFILES[profile]}", fontsize=10)
+                                 label=f"mass {mass / 1e3:.0f} t")
+        axes[0, column].set_title(f"profile {profile}\n{PROFILES[profile]}", fontsize=10)
         axes[0, column].set_xlabel("vehicle mass (t)")
         axes[1, column].set_xlabel("grade (%)")
         for ax in axes[:, column]:
-            ax.set_ylabel("specific energy (J/cm²)")
             ax.grid(alpha=0.3)
+    for ax in axes[:, 0]:
+        ax.set_ylabel("energy (J/cm²)")
     axes[0, 0].legend(title="grade", fontsize=8)
     axes[1, 0].legend(title="mass", fontsize=8)
     return fig
