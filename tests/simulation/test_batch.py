@@ -289,6 +289,7 @@ def test_bad_inputs(truck):
 
 def test_benchmark_reports_its_figures(truck):
     figures = batch_benchmark(n=6, repeats=2, vehicle=truck, sample=2)
-    assert {"batch_driveoffs_per_s", "batch_driveoffs_per_s_median", "batch_exact_driveoffs_per_s"} <= set(figures)
+    assert {"batch_driveoffs_per_s", "batch_driveoffs_per_s_median", "batch_exact_driveoffs_per_s",
+            "batch_one_run_driveoffs_per_s"} <= set(figures)
     assert figures["batch_runs_per_driveoff"] >= 1 and figures["batch_presolve_runs_per_driveoff"] >= 2
     assert 0 <= figures["batch_max_rel_deviation"] < AGREEMENT

@@ -18,6 +18,7 @@ this grammar accepts.
 """
 from __future__ import annotations
 
+import functools
 import math
 import re
 import reprlib
@@ -208,9 +209,27 @@ def _finite_array(magnitude, path, value, expected):
     return array
 
 
+# A vehicle file names a dozen units thousands of times over (a fleet loads its files once a truck), and
+# pint's parser takes far longer than the conversion: each unit text is parsed, and its root units and
+# dimension found, once.
+
+
+@functools.lru_cache(maxsize=512)
+def _parsed_unit(unit_text):
+    """The pint unit of a unit text that :func:`check_unit_text` accepts ("" for none); pint's error if it
+    names no unit."""
+    return ureg.parse_units(unit_text) if unit_text else ureg.dimensionless
+
+
+@functools.lru_cache(maxsize=512)
 def _angle_exponent(unit):
     """Exponent of the radian in a unit reduced to pint's root units."""
     return dict(ureg.Quantity(1.0, unit).to_root_units().unit_items()).get("radian", 0)
+
+
+@functools.lru_cache(maxsize=512)
+def _dimensionality(unit):
+    return ureg.Quantity(1.0, unit).dimensionality
 
 
 def _slope_from_angle(quantity, path, value, expected):
@@ -219,10 +238,6 @@ def _slope_from_angle(quantity, path, value, expected):
     if not np.all(np.abs(radians) < np.pi / 2):
         raise QuantityError(path, value, expected, "an angle of a slope lies between -90 and 90 deg")
     return np.tan(radians)
-
-
-def _target_unit(expected_unit):
-    return ureg.parse_units(expected_unit) if expected_unit else ureg.dimensionless
 
 
 def convert(magnitude, unit_text, expected_unit, path, value=None, example=None, slope=False):
@@ -263,7 +278,7 @@ def convert(magnitude, unit_text, expected_unit, path, value=None, example=None,
         value = f"{magnitude} {unit_text}".strip()
     unit_text = plain_unit_text(unit_text)
     expected = describe_unit(expected_unit, example)
-    target = _target_unit(expected_unit)
+    target = _parsed_unit(expected_unit)
     if not unit_text and not target.dimensionless:
         raise QuantityError(path, value, expected, "the unit is missing")
     if len(unit_text) > _LONGEST_VALUE:
@@ -273,11 +288,11 @@ def convert(magnitude, unit_text, expected_unit, path, value=None, example=None,
     except ValueError as error:
         raise QuantityError(path, value, expected, f"not a unit {shown(unit_text)}: {error}") from None
     try:
-        unit = ureg.parse_units(unit_text) if unit_text else ureg.dimensionless
+        unit = _parsed_unit(unit_text)
     except Exception:  # pint's expression parser raises many unrelated types on bad text
         raise QuantityError(path, value, expected, f"unknown unit {shown(unit_text)}") from None
     quantity = ureg.Quantity(_finite_array(magnitude, path, value, expected), unit)
-    if quantity.dimensionality != ureg.Quantity(1.0, target).dimensionality:
+    if _dimensionality(unit) != _dimensionality(target):
         raise QuantityError(path, value, expected,
                             f"{unit_text!r} has the wrong dimension ({quantity.dimensionality})")
     # pint treats the radian as dimensionless, so "2200 Hz" would pass as 2200 rad/s, "51.9 t*rad" as

@@ -219,6 +219,8 @@ class DriveOffModel:
     driveline_gamma: np.ndarray  #: (n, 4, 5, 2)
     thermal_phi: np.ndarray  #: (n, 3, 3), while slipping
     thermal_gamma: np.ndarray  #: (n, 3, 2), inputs friction power and ambient temperature
+    thermal_a_slipping: np.ndarray  #: (n, 3, 3), continuous network while slipping
+    thermal_b_slipping: np.ndarray  #: (n, 3, 2)
     thermal_a_cooling: np.ndarray  #: (n, 3, 3), continuous network between drive-offs
     thermal_b_cooling: np.ndarray  #: (n, 3, 2)
     lockup_hold_time: np.ndarray  #: (n,), s, see :func:`lockup_hold_time`
@@ -368,6 +370,8 @@ def build_model_stack(vehicles, step: float = DEFAULT_STEP) -> DriveOffModel:
         driveline_gamma=gammas,
         thermal_phi=th_phi,
         thermal_gamma=th_gamma,
+        thermal_a_slipping=a_slip,
+        thermal_b_slipping=b_slip,
         thermal_a_cooling=a_cool,
         thermal_b_cooling=b_cool,
         lockup_hold_time=lockup_hold_time(red, engine_inertia),

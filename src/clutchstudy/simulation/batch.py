@@ -432,7 +432,11 @@ def batch_benchmark(n: int = 1000, repeats: int = 10, vehicle=None, threads=None
         ``batch_driveoffs_per_s`` (the defaults: 4 ms step, long lock-up
         check steps, coarse presolve), ``batch_exact_driveoffs_per_s`` (the
         mode that repeats :func:`~clutchstudy.simulation.driveoff.simulate_driveoff` bit
-        for bit), each with its ``_median``, ``batch_runs_per_driveoff`` and
+        for bit), ``batch_one_run_driveoffs_per_s`` (every member's zone imposed at the
+        one the search found: one integration a member, its model built, the
+        most any zone search can give, however good its starting zones: a warm
+        start from a neighbour's zone at its best), each with its ``_median``,
+        ``batch_runs_per_driveoff`` and
         ``batch_presolve_runs_per_driveoff`` (integrations a member needed on
         the batch step and on the coarse one, means), and
         ``batch_max_rel_deviation``: the largest relative difference of slip
@@ -449,7 +453,8 @@ def batch_benchmark(n: int = 1000, repeats: int = 10, vehicle=None, threads=None
 
     def rates(options):
         """Drive-offs per second, best and median of ``repeats`` batches, and the last batch's table."""
-        batch_driveoffs(members[:3], profiles[:3], threads=threads, **options)
+        batch_driveoffs(members[:3], profiles[:3], threads=threads,
+                        **{name: value[:3] if np.ndim(value) else value for name, value in options.items()})
         times, table = [], None
         for _ in range(repeats):
             start = time.perf_counter()
@@ -459,6 +464,7 @@ def batch_benchmark(n: int = 1000, repeats: int = 10, vehicle=None, threads=None
 
     rate, median_rate, table = rates({})
     exact_rate, exact_median_rate, _ = rates(SINGLE_DRIVEOFF_NUMERICS)
+    one_run_rate, one_run_median_rate, _ = rates({"zone_durations": table["zone_duration_s"].to_numpy()})
     deviation = 0.0
     for i in np.linspace(0, n - 1, min(sample, n)).astype(int):
         single = simulate_driveoff(members[i], profiles[i])
@@ -469,6 +475,8 @@ def batch_benchmark(n: int = 1000, repeats: int = 10, vehicle=None, threads=None
         "batch_driveoffs_per_s_median": median_rate,
         "batch_exact_driveoffs_per_s": exact_rate,
         "batch_exact_driveoffs_per_s_median": exact_median_rate,
+        "batch_one_run_driveoffs_per_s": one_run_rate,
+        "batch_one_run_driveoffs_per_s_median": one_run_median_rate,
         "batch_runs_per_driveoff": float(table["iterations"].mean()),
         "batch_presolve_runs_per_driveoff": float(table["presolve_iterations"].mean()),
         "batch_max_rel_deviation": deviation,

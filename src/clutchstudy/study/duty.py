@@ -856,7 +856,7 @@ def _steady_state(batch: LaunchBatch, weights, groups, interval, zones=None) -> 
     :func:`periodic_start` to :data:`TEMPERATURE_TOLERANCE`); ``zones`` (s) imposed, else searched."""
     vehicles = batch.vehicles
     n, n_groups = len(vehicles), int(groups.max()) + 1
-    a_slip, b_slip = (np.array(m) for m in zip(*(thermal_network(v, cooling=False) for v in vehicles)))
+    a_slip, b_slip = batch.stack.thermal_a_slipping, batch.stack.thermal_b_slipping
     a_cool, b_cool = batch.stack.thermal_a_cooling, batch.stack.thermal_b_cooling
     ambient = np.array([v.road.ambient_temperature for v in vehicles])
     first_of = np.unique(groups, return_index=True)[1]  # every group has members
