@@ -384,6 +384,12 @@ def test_calibrate_report_cannot_be_the_curve(forks, folder):
     _calibrate(forks, folder, "--out", "v.calibration.yaml", fragments=["the calibration report"])
 
 
+def test_calibrate_out_keeps_an_existing_file_without_force(forks, folder):
+    (folder / "my-curve.yaml").write_text("a curve fitted earlier\n")
+    _calibrate(forks, folder, "--out", "my-curve.yaml", fragments=["exists", "--force"])
+    assert (folder / "my-curve.yaml").read_text() == "a curve fitted earlier\n"
+
+
 def test_calibrate_without_a_mass_that_fits(forks, folder):
     edit(folder, r"^  gear_ratio:.*$", "  gear_ratio: 30")
     _calibrate(forks, folder, fragments=["vehicle.mass", "nothing was written"], bound=COMPUTE_BOUND)

@@ -258,6 +258,8 @@ def cmd_calibrate(args):
     check_output(curve, curve_label, [args.vehicle])
     check_output(report_path(args.vehicle), "the calibration report", [args.vehicle])
     check_distinct({"--vehicle": args.vehicle, curve_label: curve, "the calibration report": report_path(args.vehicle)})
+    if args.out:  # a file the user names, like every command's --out, is replaced only with --force
+        check_new_output(args.out, "--out", args.force, [args.vehicle])
     report = calibrate(args.vehicle, args.out)
     for name, target in report["targets"].items():
         print(f"{name:>46}: paper {target['paper']:.6g}, model {target['model']:.6g} "
@@ -682,6 +684,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", metavar="CURVE",
                    help="file for the fitted life curve (default: <FILE stem>.life-curve.yaml "
                    "beside FILE); FILE's life.curve_file is pointed at it")
+    force_arg(p)
     p.set_defaults(func=cmd_calibrate)
 
     p = sub.add_parser("book", help="execute every notebook with papermill and build the HTML book")
