@@ -11,10 +11,18 @@ import os
 import shutil
 from pathlib import Path
 
-import pytest
+# xdist's two workers share the machine's two cores with each other and with the processes they start
+# (notebook kernels, a book's build, the commands under test): numba's parallel loops then spend more time
+# at their barriers than they save (200 trucks' lives took 27.6 s on two threads and 17.4 s on one, the
+# other core busy).  One thread each, set before numba is imported; results do not depend on the thread
+# count (tests/simulation/test_batch.py runs a batch on two threads in a process of its own).
+if os.environ.get("PYTEST_XDIST_WORKER"):
+    os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 
-from clutchstudy.publishing.book import BOOK_SOURCES, REPO_ROOT, build_book, build_html
-from clutchstudy.publishing.bookext import REPOSITORY_ENV
+import pytest  # noqa: E402
+
+from clutchstudy.publishing.book import BOOK_SOURCES, REPO_ROOT, build_book, build_html  # noqa: E402
+from clutchstudy.publishing.bookext import REPOSITORY_ENV  # noqa: E402
 
 #: The folder whose ``sitecustomize`` moves the kernels' numpy results by a few ulp.
 ULP_SHIFT = Path(__file__).parent / "ulp_shift"

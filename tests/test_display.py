@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from clutchstudy.base.display import SERVICE_LIFE, fixed, significant
+from clutchstudy.base.display import SERVICE_LIFE, fixed, signed_deviation, significant
 from clutchstudy.base.paths import REPO_ROOT
 from clutchstudy.study.duty import life_in, life_statement, load_duty
 
@@ -45,3 +45,10 @@ def test_a_life_beyond_a_trucks_service_is_said_in_words():
     # the issue's lives: 187e12 years and 7.67e30 km are never printed as numbers
     assert "e+" not in life_statement(187e12, "years", spec) and "e+" not in life_statement(7.67e30, "km", spec)
     assert life_statement(math.inf, "km", spec) == "no wear"
+
+
+def test_a_deviation_that_rounds_to_zero_has_no_sign():
+    """Table 1's pages, its markdown and the results page print a deviation one way."""
+    assert signed_deviation(-0.0002) == signed_deviation(0.0004) == "0.0"
+    assert signed_deviation(-0.06) == "-0.1"
+    assert signed_deviation(12.34) == "+12.3"

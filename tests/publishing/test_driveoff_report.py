@@ -204,12 +204,6 @@ def test_strip_paths(text, expected):
     assert dr.strip_paths(text) == expected
 
 
-def test_signed_deviation_has_no_negative_zero():
-    assert dr._signed(-0.0002) == "+0.0"
-    assert dr._signed(-0.06) == "-0.1"
-    assert dr._signed(12.34) == "+12.3"
-
-
 def test_deviation_percent_handles_missing():
     assert dr.deviation_percent(None, 1.0) is None
     assert dr.deviation_percent(float("nan"), 1.0) is None

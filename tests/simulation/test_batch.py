@@ -1,5 +1,8 @@
 """Batch drive-offs and duty cycles reproduce the single drive-off (issues 7 and 11)."""
 import dataclasses
+import os
+import subprocess
+import sys
 
 import numpy as np
 import pandas as pd
@@ -174,12 +177,31 @@ def test_imposed_zone_matches_simulate(truck):
         assert row["energy_J"] == pytest.approx(run.energy, rel=AGREEMENT)
 
 
-def test_results_do_not_depend_on_threads(variants):
-    vehicles, profiles = variants
-    one = batch_driveoffs(vehicles, profiles, threads=1)
-    two = batch_driveoffs(vehicles, profiles, threads=2)
-    np.testing.assert_array_equal(one["slip_time_s"], two["slip_time_s"])
-    np.testing.assert_array_equal(one["energy_J"], two["energy_J"])
+#: A batch of the reference truck's regimes on one thread and on two, in a process whose numba has two (the
+#: suite's workers run on one: tests/conftest.py); prints whether every number agrees to the last bit.
+TWO_THREADS = """
+import numba, numpy as np
+from clutchstudy.base.paths import REFERENCE_VEHICLE, resolve_repo_path
+from clutchstudy.simulation.batch import batch_driveoffs
+from clutchstudy.study.calibration import with_parameters
+from clutchstudy.vehicles.vehicle import load_vehicle
+truck = load_vehicle(resolve_repo_path(REFERENCE_VEHICLE))
+vehicles = [with_parameters(truck, {"vehicle.mass": truck.body.mass * s, "road.grade": g})
+            for s in (0.6, 0.8, 1.0, 1.1) for g in (0.0, 0.05, 0.12)] * 3
+profiles = [1 + i % 3 for i in range(len(vehicles))]
+assert numba.config.NUMBA_NUM_THREADS == 2
+one = batch_driveoffs(vehicles, profiles, threads=1)
+two = batch_driveoffs(vehicles, profiles, threads=2)
+numbers = one.select_dtypes("number").columns
+print(len(one), bool(np.array_equal(one[numbers].to_numpy(), two[numbers].to_numpy(), equal_nan=True)))
+"""
+
+
+def test_results_do_not_depend_on_threads():
+    env = {**os.environ, "NUMBA_NUM_THREADS": "2"}
+    done = subprocess.run([sys.executable, "-c", TWO_THREADS], env=env, capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert done.stdout.split() == ["36", "True"]
 
 
 def test_results_do_not_depend_on_member_order(variants):

@@ -194,8 +194,9 @@ def _kill_tree(roots: set[int]) -> None:
             os.kill(pid, signal.SIGKILL)
 
 
-def _start_worker(parent_pid: int) -> None:
-    """Set up a worker process: quiet, deaf to Ctrl-C, and dying with the build.
+def _start_worker(parent_pid: int, jobs: int) -> None:
+    """Set up a worker process: quiet, deaf to Ctrl-C, dying with the build, its kernels on their share of
+    the cores.
 
     Ctrl-C reaches the whole terminal process group; the build itself stops
     the workers, so they ignore it rather than print their own tracebacks.
@@ -204,7 +205,12 @@ def _start_worker(parent_pid: int) -> None:
     failure is reported through the returned reason, and no kernel holds the
     caller's terminal or pipes.  A thread ends the worker and its kernels
     once the build that started it is gone (even killed with SIGKILL).
+
+    The ``jobs`` kernels run side by side, so each one's numba loops get ``cores / jobs`` threads (unless
+    the user's ``NUMBA_NUM_THREADS`` says otherwise): more would wait at their barriers for a core another
+    kernel holds.  The numbers do not depend on the thread count.
     """
+    os.environ.setdefault("NUMBA_NUM_THREADS", str(max(1, (os.cpu_count() or 1) // max(1, jobs))))
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     null = os.open(os.devnull, os.O_WRONLY)
     os.dup2(null, 1)
@@ -358,7 +364,7 @@ def execute_notebooks(notebooks, book_root, output_root, vehicle_file: str,
     # spawn: workers must not inherit the caller's threads or open kernels.
     context = multiprocessing.get_context("spawn")
     pool = ProcessPoolExecutor(max_workers=max(1, jobs), mp_context=context,
-                               initializer=_start_worker, initargs=(os.getpid(),))
+                               initializer=_start_worker, initargs=(os.getpid(), jobs))
     reasons, seconds, notices, start = {}, {}, {}, time.monotonic()
     try:
         futures = {pool.submit(_execute_one, nb, str(book_root), str(output_root), vehicle_file): index

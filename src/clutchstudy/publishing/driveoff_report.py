@@ -20,6 +20,7 @@ import pandas as pd
 from matplotlib.figure import Figure
 from scipy.optimize import brentq
 
+from ..base.display import signed_deviation
 from ..base.parameters import VehicleSpec
 from ..numerics.integrator import OUT
 from ..numerics.limits import limits_table
@@ -762,11 +763,6 @@ def format_quantity(value, quantity) -> str:
     return "–" if value is None or pd.isna(value) else f"{value:.{QUANTITY_DECIMALS[quantity]}f}"
 
 
-def _signed(percent) -> str:
-    """A deviation with its sign and one decimal; a value that rounds to zero reads +0.0, not -0.0."""
-    return f"{round(float(percent), 1) + 0.0:+.1f}"
-
-
 def long_table(table: dict) -> pd.DataFrame:
     """:func:`clutchstudy.study.table1.to_frame` with readable quantities, each rounded to its own decimals
     (as text)."""
@@ -776,7 +772,7 @@ def long_table(table: dict) -> pd.DataFrame:
         "quantity": frame["quantity"].map(QUANTITY_LABELS),
         "paper": [format_quantity(v, q) for v, q in zip(frame["paper"], frame["quantity"])],
         "model": [format_quantity(v, q) for v, q in zip(frame["model"], frame["quantity"])],
-        "deviation [%]": ["–" if pd.isna(v) else _signed(v) for v in frame["deviation_percent"]],
+        "deviation [%]": ["–" if pd.isna(v) else signed_deviation(v) for v in frame["deviation_percent"]],
         "status": frame["status"],
     })
     return out.set_index(["row", "quantity"])
@@ -830,7 +826,7 @@ def describe_cells(cells: pd.DataFrame, verdict: str) -> str:
     if chosen.empty:
         return "none"
     names = [f"{r.row} {QUANTITY_LABELS[r.quantity].split(' [')[0]}"
-             + ("" if pd.isna(r.deviation_percent) else f" ({_signed(r.deviation_percent)} %)")
+             + ("" if pd.isna(r.deviation_percent) else f" ({signed_deviation(r.deviation_percent)} %)")
              for r in chosen.itertuples()]
     return "; ".join(names)
 
