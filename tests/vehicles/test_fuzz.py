@@ -13,6 +13,7 @@ by chance), keep no example database and put Hypothesis's caches in a
 temporary folder: nothing is written into the checkout.
 """
 import atexit
+import copy
 import math
 import re
 import shutil
@@ -84,7 +85,8 @@ def put(document, key, value):
 
 
 def copy_document():
-    return yaml.safe_load(yaml.safe_dump(DOCUMENT))
+    """A fresh copy of the reference file's document, to mutate (plain YAML data: a deep copy is one)."""
+    return copy.deepcopy(DOCUMENT)
 
 
 def outcome(tmp_path, text, changed):
