@@ -229,6 +229,7 @@ def _angle_exponent(unit):
 
 @functools.lru_cache(maxsize=512)
 def _dimensionality(unit):
+    """The physical dimension of a pint unit."""
     return ureg.Quantity(1.0, unit).dimensionality
 
 

@@ -451,20 +451,21 @@ def batch_benchmark(n: int = 1000, repeats: int = 10, vehicle=None, threads=None
     members = [with_values(base, {"vehicle.mass": base.body.mass * s})
                for s in 1.0 + 0.05 * np.linspace(-1.0, 1.0, n)]
 
-    def rates(options):
-        """Drive-offs per second, best and median of ``repeats`` batches, and the last batch's table."""
-        batch_driveoffs(members[:3], profiles[:3], threads=threads,
-                        **{name: value[:3] if np.ndim(value) else value for name, value in options.items()})
+    def rates(options, zones=None):
+        """Drive-offs per second, best and median of ``repeats`` batches (the members' ``zones`` imposed, s,
+        or searched), and the last batch's table."""
+        batch_driveoffs(members[:3], profiles[:3], threads=threads, zone_durations=None if zones is None else zones[:3],
+                        **options)
         times, table = [], None
         for _ in range(repeats):
             start = time.perf_counter()
-            table = batch_driveoffs(members, profiles, threads=threads, **options)
+            table = batch_driveoffs(members, profiles, threads=threads, zone_durations=zones, **options)
             times.append(time.perf_counter() - start)
         return n / min(times), n / float(np.median(times)), table
 
     rate, median_rate, table = rates({})
     exact_rate, exact_median_rate, _ = rates(SINGLE_DRIVEOFF_NUMERICS)
-    one_run_rate, one_run_median_rate, _ = rates({"zone_durations": table["zone_duration_s"].to_numpy()})
+    one_run_rate, one_run_median_rate, _ = rates({}, zones=table["zone_duration_s"].to_numpy())
     deviation = 0.0
     for i in np.linspace(0, n - 1, min(sample, n)).astype(int):
         single = simulate_driveoff(members[i], profiles[i])

@@ -267,25 +267,22 @@ def _settings(truck):
 def _vehicle(path):
     """The vehicle of a vehicle file, or of a VECTO job imported with ``import-vecto``'s defaults.
 
-    A fleet names a few files for many trucks: a file is read once while it stays as it was (its size and
-    modification time), the same frozen vehicle then serving each of its trucks.
+    A fleet names a few vehicle files for many trucks: a file is read once while it stays as it was (its
+    size and modification time), the same frozen vehicle then serving each of its trucks.  A VECTO job is
+    read every time: it names other files (.vveh, .veng, ...) whose changes its own stamp does not show.
     """
+    if path.suffix.lower() == ".vecto":
+        return load_vehicle_text(vehicle_file_text(read_job(path)), path.with_suffix(".yaml"))
     try:
         stat = path.stat()
     except OSError:
-        return _read_vehicle(path)  # the loader names what is wrong with the path
+        return load_vehicle(path)  # the loader names what is wrong with the path
     return _file_vehicle(path, stat.st_size, stat.st_mtime_ns)
 
 
 @functools.lru_cache(maxsize=64)
 def _file_vehicle(path, size, modified_ns):
-    """:func:`_read_vehicle` of the file ``path`` as it is at that size and modification time."""
-    return _read_vehicle(path)
-
-
-def _read_vehicle(path):
-    if path.suffix.lower() == ".vecto":
-        return load_vehicle_text(vehicle_file_text(read_job(path)), path.with_suffix(".yaml"))
+    """:func:`load_vehicle` of the file ``path`` as it is at that size and modification time."""
     return load_vehicle(path)
 
 
